@@ -1,0 +1,74 @@
+#pragma once
+/// Motors: rigid-body motions M = T R (rotate by R, then translate by T).
+///
+/// Coefficients {1, e23, e31, e12, e1∞, e2∞, e3∞, e123∞}. A unit motor satisfies M M̃ = 1, i.e.
+/// its rotor part has norm 1 and m0 m7 − (m1 m4 + m2 m5 + m3 m6) = 0. M and −M are the same
+/// motion. Composition is the geometric product: (M1 M2) X (M1 M2)~ applies M2 first.
+#include <array>
+#include <cmath>
+
+#include "conga/algebra/operations.hpp"
+#include "conga/algebra/rotor.hpp"
+#include "conga/algebra/translator.hpp"
+
+namespace conga {
+
+template <class T>
+[[nodiscard]] constexpr Motor<T> identity_motor() {
+  return Motor<T>{{T(1), T(0), T(0), T(0), T(0), T(0), T(0), T(0)}};
+}
+
+/// M = T(t) R.
+template <class T>
+[[nodiscard]] constexpr Motor<T> motor(const Rotor<T>& R, const T& tx, const T& ty, const T& tz) {
+  return translator(tx, ty, tz) * R;
+}
+template <class T>
+[[nodiscard]] constexpr Motor<T> motor(const Rotor<T>& R, const std::array<T, 3>& t) {
+  return motor(R, t[0], t[1], t[2]);
+}
+/// Rotation by `angle` about `axis` through the origin, then translation by t.
+template <class T>
+[[nodiscard]] Motor<T> motor(const std::array<T, 3>& axis, const T& angle,
+                             const std::array<T, 3>& t) {
+  return motor(rotor(axis[0], axis[1], axis[2], angle), t);
+}
+
+/// The rotor part {1, e23, e31, e12}.
+template <class T>
+[[nodiscard]] constexpr Rotor<T> rotor_part(const Motor<T>& M) {
+  return Rotor<T>{{M[0], M[1], M[2], M[3]}};
+}
+
+/// The translation t of M = T(t) R: T = M R̃ for a unit motor, t = −2 (e∞ part of M R̃).
+template <class T>
+[[nodiscard]] constexpr std::array<T, 3> translation(const Motor<T>& M) {
+  const Motor<T> t = M * reverse(rotor_part(M));
+  return {T(-2) * t[4], T(-2) * t[5], T(-2) * t[6]};
+}
+
+/// Closest unit motor: the rotor part scaled to norm 1, and the component of the dual part that
+/// breaks M M̃ = 1 removed. A zero rotor part gives the identity (documented fallback, no NaN).
+template <class T>
+[[nodiscard]] Motor<T> normalized(const Motor<T>& M) {
+  using std::sqrt;
+  const T a2 = M[0] * M[0] + M[1] * M[1] + M[2] * M[2] + M[3] * M[3];
+  if (!(a2 > T(0))) return identity_motor<T>();
+  const T k = (M[0] * M[7] - M[1] * M[4] - M[2] * M[5] - M[3] * M[6]) / a2;
+  const T inv = T(1) / sqrt(a2);
+  return Motor<T>{{M[0] * inv, M[1] * inv, M[2] * inv, M[3] * inv, (M[4] + k * M[1]) * inv,
+                   (M[5] + k * M[2]) * inv, (M[6] + k * M[3]) * inv, (M[7] - k * M[0]) * inv}};
+}
+
+/// Unit dual quaternion x = r + ε d with Hamilton quaternions r, d stored (w, x, y, z, w, x, y, z).
+/// The isomorphism: e23 ↔ −i, e31 ↔ −j, e12 ↔ −k, e123∞ ↔ −ε.
+template <class T>
+[[nodiscard]] constexpr std::array<T, 8> to_dual_quaternion(const Motor<T>& M) {
+  return {M[0], -M[1], -M[2], -M[3], -M[7], -M[4], -M[5], -M[6]};
+}
+template <class T>
+[[nodiscard]] constexpr Motor<T> motor_from_dual_quaternion(const std::array<T, 8>& x) {
+  return Motor<T>{{x[0], -x[1], -x[2], -x[3], -x[5], -x[6], -x[7], -x[4]}};
+}
+
+}  // namespace conga

@@ -1,0 +1,22 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# conga_add_test(<name> SOURCES <files...> [LIBS <targets...>])
+# One executable per header under test, so a 2-core machine builds them in parallel.
+function(conga_add_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE conga::conga GTest::gtest_main ${ARG_LIBS})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  target_compile_definitions(${name} PRIVATE
+      CONGA_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
+      CONGA_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/robots")
+  conga_target_warnings(${name})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+
+foreach(module algebra kinematics urdf dynamics cdts optim render examples quickstart)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
+    add_subdirectory(${module})
+  endif()
+endforeach()
