@@ -11,6 +11,12 @@ option(CONGA_BUILD_BENCHMARKS "Build the benchmarks" ${CONGA_IS_TOP_LEVEL})
 option(CONGA_WERROR "Treat warnings as errors in conga's own targets" OFF)
 option(CONGA_FUZZ "Build libFuzzer targets (needs clang)" OFF)
 
+# Our own targets compile as strict ISO C++20 (-std=c++20, not gnu++20), the dialect -Wpedantic
+# checks. This is a plain variable of our build only; consumers get cxx_std_20 and nothing else.
+if(CONGA_IS_TOP_LEVEL AND NOT DEFINED CMAKE_CXX_EXTENSIONS)
+  set(CMAKE_CXX_EXTENSIONS OFF)
+endif()
+
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")

@@ -1,0 +1,49 @@
+# A separate project that uses an *installed* conga, as a user would:
+#
+#   cmake --install build/release --prefix /tmp/conga-prefix
+#   cmake -S tests/install -B /tmp/consumer -DCMAKE_PREFIX_PATH=/tmp/conga-prefix \
+#         [-DCONGA_TEST_COMPONENTS="urdf;render"]
+#   cmake --build /tmp/consumer && /tmp/consumer/app
+#
+# .ci/run does exactly this. It is not part of conga's own build.
+cmake_minimum_required(VERSION 3.25)
+project(conga_install_test LANGUAGES CXX)
+
+set(CONGA_TEST_COMPONENTS "" CACHE STRING "conga components that must be found and link")
+
+# Deliberately no CMAKE_CXX_STANDARD here: conga::conga must carry C++20 by itself.
+find_package(conga 0.1 REQUIRED)
+message(STATUS "consumer: found conga ${conga_VERSION} in ${conga_DIR}")
+
+# conga must not push compile flags (warnings, sanitizers, -O levels) onto its users.
+get_target_property(conga_options conga::conga INTERFACE_COMPILE_OPTIONS)
+if(conga_options)
+  message(FATAL_ERROR "conga::conga forces compile options on consumers: ${conga_options}")
+endif()
+if(NOT IS_DIRECTORY "${conga_ROBOTS_DIR}")
+  message(FATAL_ERROR "conga_ROBOTS_DIR is not a directory: '${conga_ROBOTS_DIR}'")
+endif()
+
+add_executable(app main.cpp)
+target_link_libraries(app PRIVATE conga::conga)
+
+# Components: found by name, each brings its dependencies, and links into a program.
+if(CONGA_TEST_COMPONENTS)
+  find_package(conga 0.1 REQUIRED COMPONENTS ${CONGA_TEST_COMPONENTS})
+  set(component_targets)
+  foreach(component IN LISTS CONGA_TEST_COMPONENTS)
+    if(NOT conga_${component}_FOUND OR NOT TARGET conga::${component})
+      message(FATAL_ERROR "conga component ${component} was not found")
+    endif()
+    list(APPEND component_targets conga::${component})
+  endforeach()
+  message(STATUS "consumer: components ${CONGA_TEST_COMPONENTS} found")
+  add_executable(app_components main.cpp)
+  target_link_libraries(app_components PRIVATE conga::conga ${component_targets})
+endif()
+
+# Asking for a component that does not exist must fail cleanly, not half-load.
+find_package(conga 0.1 QUIET COMPONENTS no_such_component)
+if(conga_FOUND)
+  message(FATAL_ERROR "find_package(conga COMPONENTS no_such_component) claimed success")
+endif()
