@@ -6,6 +6,7 @@
 
 #include "conga/algebra/jacobian.hpp"
 #include "conga/algebra/motor.hpp"
+#include "conga/algebra/point.hpp"
 
 namespace conga {
 

@@ -53,7 +53,8 @@ struct SumExpr : expression_base {
 
  private:
   template <class A, class B, class O, std::size_t... I>
-  static constexpr void combine(const A& a, const B& b, O& out, std::index_sequence<I...>) {
+  static constexpr void combine([[maybe_unused]] const A& a, [[maybe_unused]] const B& b,
+                                [[maybe_unused]] O& out, std::index_sequence<I...>) {
     (combine_one<I>(a, b, out), ...);
   }
   template <std::size_t I, class A, class B, class O>
@@ -124,7 +125,7 @@ struct InvolutionExpr : expression_base {
 
  private:
   template <class O, std::size_t... I>
-  static constexpr void flip(O& out, std::index_sequence<I...>) {
+  static constexpr void flip([[maybe_unused]] O& out, std::index_sequence<I...>) {
     (flip_one<I>(out), ...);
   }
   template <std::size_t I, class O>

@@ -82,7 +82,8 @@ class Multivector : public expression_base {
 
  private:
   template <Mask Out, std::size_t... I>
-  constexpr void copy_blades(Multivector<T, Out>& out, std::index_sequence<I...>) const {
+  constexpr void copy_blades([[maybe_unused]] Multivector<T, Out>& out,
+                             std::index_sequence<I...>) const {
     (copy_blade<Out, I>(out), ...);
   }
   template <Mask Out, std::size_t I>

@@ -123,7 +123,8 @@ struct ProductTable {
   }
   static constexpr auto terms = make();
   template <class T, std::size_t... I>
-  static constexpr void run_terms(const T* a, const T* b, T* out, std::index_sequence<I...>) {
+  static constexpr void run_terms([[maybe_unused]] const T* a, [[maybe_unused]] const T* b,
+                                  [[maybe_unused]] T* out, std::index_sequence<I...>) {
     ((terms[I].first ? void(out[terms[I].k] = scaled<terms[I].coef>(a[terms[I].i] * b[terms[I].j]))
                      : void(out[terms[I].k] += scaled<terms[I].coef>(a[terms[I].i] * b[terms[I].j]))),
      ...);
