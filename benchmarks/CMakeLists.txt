@@ -127,6 +127,12 @@ if(TARGET conga_peer_kdl AND TARGET conga_peer_pinocchio)
   conga_add_benchmark(peers_smoke SOURCES peers_smoke.cpp LIBS conga_peer_kdl conga_peer_pinocchio)
 endif()
 
+# The translation unit scripts/measure_compile_time.sh times; built here so it keeps compiling
+# warnings-clean (the script compiles it by hand for the measurement).
+add_executable(compile_time_motor_compose compile_time/motor_compose.cpp)
+target_link_libraries(compile_time_motor_compose PRIVATE conga::conga)
+conga_target_warnings(compile_time_motor_compose)
+
 foreach(module algebra kinematics urdf dynamics cdts optim render sim)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
