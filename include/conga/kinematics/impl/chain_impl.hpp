@@ -1,0 +1,499 @@
+#pragma once
+/// Implementation of conga::Chain (included by conga/kinematics/chain.hpp only).
+#include <cmath>
+#include <sstream>
+
+namespace conga {
+
+namespace kinematics_detail {
+
+/// Resizes a per-joint container when it is a std::vector; checks nothing for std::array.
+template <class X, std::size_t K>
+void resize(std::array<X, K>&, std::size_t) {}
+template <class X>
+void resize(std::vector<X>& v, std::size_t n) {
+  v.resize(n);
+}
+
+/// Rotor A taking the local z axis to the unit vector n (A e3 Ã = n).
+template <class T>
+Rotor<T> alignment_rotor(const Eigen::Matrix<T, 3, 1>& n) {
+  using std::sqrt;
+  // Quaternion (1 + z·n, z × n), normalised; z × n = (−n_y, n_x, 0).
+  const T w = T(1) + n[2];
+  if (!(value_of(w) > 1e-9)) return rotor_from_quaternion(T(0), T(1), T(0), T(0));  // π about x
+  const T inv = T(1) / sqrt(w * w + n[0] * n[0] + n[1] * n[1]);
+  return rotor_from_quaternion(w * inv, -n[1] * inv, n[0] * inv, T(0));
+}
+
+template <class T>
+Eigen::Matrix<T, 3, 3> rotation_of(const Motor<T>& M) {
+  const T w = M[0], x = -M[1], y = -M[2], z = -M[3];
+  Eigen::Matrix<T, 3, 3> R;
+  R << T(1) - T(2) * (y * y + z * z), T(2) * (x * y - w * z), T(2) * (x * z + w * y),
+      T(2) * (x * y + w * z), T(1) - T(2) * (x * x + z * z), T(2) * (y * z - w * x),
+      T(2) * (x * z - w * y), T(2) * (y * z + w * x), T(1) - T(2) * (x * x + y * y);
+  return R;
+}
+
+template <class T>
+Eigen::Matrix<T, 3, 1> translation_of(const Motor<T>& M) {
+  // M = T R with T = 1 − ½ t e∞, so M R̃ = T (rotor part has unit norm): t = −2 (M R̃)_∞.
+  const Motor<T> Tr = M * reverse(rotor_part(M));
+  return {T(-2) * Tr[4], T(-2) * Tr[5], T(-2) * Tr[6]};
+}
+
+template <class T>
+Motor<T> motor_from(const Rotor<T>& R) {
+  return Motor<T>{{R[0], R[1], R[2], R[3], T(0), T(0), T(0), T(0)}};
+}
+
+}  // namespace kinematics_detail
+
+// ---- construction --------------------------------------------------------------------------
+
+template <class T, int N>
+[[noreturn]] void Chain<T, N>::fail(const std::string& message) const {
+  throw std::invalid_argument("conga::Chain '" + name_ + "': " + message);
+}
+
+template <class T, int N>
+void Chain<T, N>::validate_motor(const Motor<T>& M, const std::string& what) const {
+  using kinematics_detail::value_of;
+  for (int k = 0; k < 8; ++k)
+    if (!std::isfinite(value_of(M[k]))) fail(what + " has a non-finite coefficient");
+  const double a = value_of(M[0]), b = value_of(M[1]), c = value_of(M[2]), d = value_of(M[3]);
+  const double norm2 = a * a + b * b + c * c + d * d;
+  const double dual = a * value_of(M[7]) - b * value_of(M[4]) - c * value_of(M[5]) -
+                      d * value_of(M[6]);
+  // Loose enough for float data, tight enough to catch a non-motor.
+  const double tol = std::is_same_v<T, float> ? 1e-5 : 1e-9;
+  if (std::abs(norm2 - 1.0) > tol || std::abs(dual) > tol * (1.0 + std::abs(value_of(M[4])) +
+                                                             std::abs(value_of(M[5])) +
+                                                             std::abs(value_of(M[6]))))
+    fail(what + " is not a unit motor (M M~ != 1)");
+}
+
+template <class T, int N>
+Chain<T, N>::Chain(ChainDefinition<T> def)
+    : name_(std::move(def.name)),
+      base_link_(std::move(def.base_link)),
+      tool_name_(std::move(def.tool_name)),
+      base_(def.base),
+      tool_(def.tool),
+      base_inertial_(def.base_inertial) {
+  using kinematics_detail::value_of;
+  validate_motor(base_, "the base motor");
+  validate_motor(tool_, "the tool motor");
+
+  int moving = 0;
+  for (const auto& j : def.joints)
+    if (j.type != JointType::fixed) ++moving;
+  if (moving == 0) fail("a chain needs at least one moving joint");
+  if constexpr (N != Eigen::Dynamic) {
+    if (moving != N)
+      fail("has " + std::to_string(moving) + " moving joints, the chain type expects " +
+           std::to_string(N));
+  }
+  kinematics_detail::resize(joints_, static_cast<std::size_t>(moving));
+  kinematics_detail::resize(stages_, static_cast<std::size_t>(moving));
+
+  // Fold: `pending` accumulates fixed origins since the last moving joint.
+  Motor<T> pending = identity_motor<T>();
+  int body = -1;
+  std::vector<FixedFrame<T>> folded_frames;
+  const auto inertial_ok = [](const LinkInertial<T>& I) {
+    bool ok = std::isfinite(value_of(I.mass)) && value_of(I.mass) >= 0.0;
+    for (int r = 0; r < 3; ++r) {
+      ok = ok && std::isfinite(value_of(I.com[r]));
+      for (int c = 0; c < 3; ++c) ok = ok && std::isfinite(value_of(I.inertia(r, c)));
+    }
+    return ok;
+  };
+  for (auto& j : def.joints) {
+    const std::string label = "joint '" + j.name + "'";
+    validate_motor(j.origin, "the origin of " + label);
+    if (!inertial_ok(j.inertial)) fail(label + ": inertial is not finite or has negative mass");
+    if (j.type == JointType::fixed) {
+      pending = eval(pending * j.origin);
+      folded_frames.push_back(
+          FixedFrame<T>{j.link.empty() ? j.name : j.link, body, pending});
+      if (value_of(j.inertial.mass) > 0.0) {
+        LinkInertial<T>& target =
+            body < 0 ? base_inertial_ : joints_[static_cast<std::size_t>(body)].inertial;
+        target = combine(target, j.inertial, kinematics_detail::rotation_of(pending),
+                         kinematics_detail::translation_of(pending));
+      }
+      continue;
+    }
+    const double ax = value_of(j.axis[0]), ay = value_of(j.axis[1]), az = value_of(j.axis[2]);
+    const double length = std::sqrt(ax * ax + ay * ay + az * az);
+    if (!std::isfinite(length) || !(length > 1e-12)) fail(label + ": the axis is zero or not finite");
+    const double lo = value_of(j.limits.lower), hi = value_of(j.limits.upper);
+    if (std::isnan(lo) || std::isnan(hi) || lo > hi)
+      fail(label + ": position limits are NaN or lower > upper");
+    if (std::isnan(value_of(j.limits.velocity)) || std::isnan(value_of(j.limits.acceleration)) ||
+        std::isnan(value_of(j.limits.effort)) || value_of(j.limits.velocity) < 0.0 ||
+        value_of(j.limits.acceleration) < 0.0 || value_of(j.limits.effort) < 0.0)
+      fail(label + ": velocity, acceleration and effort limits must be >= 0");
+    ++body;
+    Joint<T>& out = joints_[static_cast<std::size_t>(body)];
+    out = std::move(j);
+    if (out.link.empty()) out.link = out.name;
+    out.axis = out.axis / T(length);
+    out.origin = eval(pending * out.origin);
+    pending = identity_motor<T>();
+  }
+  tool_ = eval(pending * tool_);
+  frames_ = std::move(folded_frames);
+  for (auto& f : def.frames) {
+    if (f.body < -1 || f.body >= moving)
+      fail("frame '" + f.name + "' refers to body " + std::to_string(f.body) + ", not in [-1, " +
+           std::to_string(moving) + ")");
+    validate_motor(f.offset, "the offset of frame '" + f.name + "'");
+    frames_.push_back(std::move(f));
+  }
+  rebuild_stages();
+}
+
+template <class T, int N>
+void Chain<T, N>::rebuild_stages() {
+  const std::size_t n = joints_.size();
+  Rotor<T> previous_inverse{{T(1), T(0), T(0), T(0)}};
+  for (std::size_t i = 0; i < n; ++i) {
+    const Joint<T>& j = joints_[i];
+    Stage& s = stages_[i];
+    s.revolute = j.type == JointType::revolute;
+    s.aligned = j.axis[0] == T(0) && j.axis[1] == T(0) && j.axis[2] == T(1);
+    s.alignment = s.aligned ? Rotor<T>{{T(1), T(0), T(0), T(0)}}
+                            : kinematics_detail::alignment_rotor(j.axis);
+    s.stage = eval(kinematics_detail::motor_from(previous_inverse) * j.origin * s.alignment);
+    previous_inverse = eval(reverse(s.alignment));
+  }
+  first_stage_ = eval(base_ * stages_[0].stage);
+  last_stage_ = eval(kinematics_detail::motor_from(previous_inverse) * tool_);
+}
+
+template <class T, int N>
+void Chain<T, N>::set_base(const Motor<T>& base) {
+  validate_motor(base, "the base motor");
+  base_ = base;
+  first_stage_ = eval(base_ * stages_[0].stage);
+}
+
+template <class T, int N>
+void Chain<T, N>::set_tool(const Motor<T>& tool, std::string tool_name) {
+  validate_motor(tool, "the tool motor");
+  tool_ = tool;
+  if (!tool_name.empty()) tool_name_ = std::move(tool_name);
+  rebuild_stages();
+}
+
+template <class T, int N>
+void Chain<T, N>::set_inertial(int i, const LinkInertial<T>& inertial) {
+  if (i < 0 || i >= dof()) fail("set_inertial: no moving link " + std::to_string(i));
+  joints_[static_cast<std::size_t>(i)].inertial = inertial;
+}
+
+// ---- description ---------------------------------------------------------------------------
+
+template <class T, int N>
+std::vector<std::string> Chain<T, N>::joint_names() const {
+  std::vector<std::string> out;
+  for (const auto& j : joints_) out.push_back(j.name);
+  return out;
+}
+
+template <class T, int N>
+std::vector<std::string> Chain<T, N>::link_names() const {
+  std::vector<std::string> out;
+  for (const auto& j : joints_) out.push_back(j.link);
+  return out;
+}
+
+template <class T, int N>
+int Chain<T, N>::frame_index(std::string_view name) const noexcept {
+  for (std::size_t i = 0; i < frames_.size(); ++i)
+    if (frames_[i].name == name) return static_cast<int>(i);
+  return -1;
+}
+
+template <class T, int N>
+ChainDefinition<T> Chain<T, N>::definition() const {
+  ChainDefinition<T> def;
+  def.name = name_;
+  def.base_link = base_link_;
+  def.base = base_;
+  def.joints.assign(joints_.begin(), joints_.end());
+  def.tool = tool_;
+  def.tool_name = tool_name_;
+  def.frames = frames_;
+  def.base_inertial = base_inertial_;
+  return def;
+}
+
+template <class T, int N>
+template <class U, int M>
+Chain<U, M> Chain<T, N>::cast() const {
+  ChainDefinition<U> def;
+  def.name = name_;
+  def.base_link = base_link_;
+  for (int k = 0; k < 8; ++k) {
+    def.base[k] = U(base_[k]);
+    def.tool[k] = U(tool_[k]);
+  }
+  for (const auto& j : joints_) def.joints.push_back(j.template cast<U>());
+  def.tool_name = tool_name_;
+  for (const auto& f : frames_) def.frames.push_back(f.template cast<U>());
+  def.base_inertial = base_inertial_.template cast<U>();
+  return Chain<U, M>(std::move(def));
+}
+
+// ---- limits --------------------------------------------------------------------------------
+
+#define CONGA_CHAIN_LIMIT_VECTOR(function, member)                     \
+  template <class T, int N>                                           \
+  typename Chain<T, N>::Configuration Chain<T, N>::function() const { \
+    Configuration out(dof());                                         \
+    for (int i = 0; i < dof(); ++i)                                   \
+      out[i] = joints_[static_cast<std::size_t>(i)].limits.member;    \
+    return out;                                                       \
+  }
+CONGA_CHAIN_LIMIT_VECTOR(lower_limits, lower)
+CONGA_CHAIN_LIMIT_VECTOR(upper_limits, upper)
+CONGA_CHAIN_LIMIT_VECTOR(velocity_limits, velocity)
+CONGA_CHAIN_LIMIT_VECTOR(acceleration_limits, acceleration)
+CONGA_CHAIN_LIMIT_VECTOR(effort_limits, effort)
+#undef CONGA_CHAIN_LIMIT_VECTOR
+
+template <class T, int N>
+template <class Derived>
+void Chain<T, N>::check_size(const Eigen::MatrixBase<Derived>& q) const {
+  static_assert(std::is_same_v<typename Derived::Scalar, T>,
+                "q must have the chain's scalar type (use chain.template cast<U>())");
+  static_assert(Derived::ColsAtCompileTime == 1 || Derived::ColsAtCompileTime == Eigen::Dynamic,
+                "q must be a column vector");
+  constexpr int size = Derived::SizeAtCompileTime;
+  if constexpr (N != Eigen::Dynamic && size != Eigen::Dynamic) {
+    static_assert(size == N, "q has the wrong number of joints for this chain");
+  } else {
+    if (q.size() != dof() || q.cols() != 1)
+      fail("q has " + std::to_string(q.rows()) + "x" + std::to_string(q.cols()) +
+           " entries, the chain has " + std::to_string(dof()) + " joints");
+  }
+}
+
+template <class T, int N>
+template <class Derived>
+typename Chain<T, N>::Configuration Chain<T, N>::clamp(const Eigen::MatrixBase<Derived>& q) const {
+  check_size(q);
+  Configuration out(dof());
+  for (int i = 0; i < dof(); ++i) out[i] = joints_[static_cast<std::size_t>(i)].limits.clamp(q(i));
+  return out;
+}
+
+template <class T, int N>
+template <class Derived>
+bool Chain<T, N>::within(const Eigen::MatrixBase<Derived>& q, double tolerance) const {
+  check_size(q);
+  for (int i = 0; i < dof(); ++i)
+    if (!joints_[static_cast<std::size_t>(i)].limits.within(q(i), tolerance)) return false;
+  return true;
+}
+
+template <class T, int N>
+template <class Derived>
+void Chain<T, N>::validate(const Eigen::MatrixBase<Derived>& q) const {
+  check_size(q);
+  for (int i = 0; i < dof(); ++i)
+    if (!std::isfinite(kinematics_detail::value_of(q(i))))
+      fail("q[" + std::to_string(i) + "] (joint '" + joints_[static_cast<std::size_t>(i)].name +
+           "') is not finite");
+}
+
+// ---- evaluation ----------------------------------------------------------------------------
+
+template <class T, int N>
+template <class Derived>
+Motor<T> Chain<T, N>::forward(const Eigen::MatrixBase<Derived>& q,
+                              Motor<T>* links,
+                              T* screws) const {
+  using std::cos;
+  using std::sin;
+  using ZRotor = Multivector<T, masks::scalar | bit(blade::e12)>;
+  using ZTranslator = Multivector<T, masks::scalar | bit(blade::e3inf)>;
+  using ZRotation = Multivector<T, bit(blade::e12)>;
+  using ZTranslation = Multivector<T, bit(blade::e3inf)>;
+  const int n = dof();
+  Motor<T> P = first_stage_;
+  for (int i = 0; i < n; ++i) {
+    const Stage& s = stages_[static_cast<std::size_t>(i)];
+    if (i > 0) P = P * s.stage;
+    const T qi = q(i);
+    if (s.revolute) {
+      const T half = T(0.5) * qi;
+      const T sn = sin(half), cs = cos(half);
+      P = P * ZRotor{{cs, -sn}};
+    } else {
+      P = P * ZTranslator{{T(1), T(-0.5) * qi}};
+    }
+    if (links != nullptr) {
+      links[i] = s.aligned ? P : Motor<T>(P * s.alignment);
+    }
+    if (screws != nullptr) {
+      // S_i = P_i B P̃_i with B = −½ e12 (rotation about the canonical z) or −½ e3∞.
+      MotorBivector<T> S;
+      if (s.revolute) {
+        S = project<masks::motor_bivector>(P * ZRotation{{T(-0.5)}} * ~P);
+      } else {
+        S = project<masks::motor_bivector>(P * ZTranslation{{T(-0.5)}} * ~P);
+      }
+      for (int k = 0; k < 6; ++k) screws[6 * i + k] = S[k];
+    }
+  }
+  return P * last_stage_;
+}
+
+template <class T, int N>
+template <class Screws, class Out>
+void Chain<T, N>::motor_jacobian_from_screws(const Screws& screws, const Motor<T>& M, Out& J) {
+  // ∂M/∂q_i = S_i M (eq. 5 with the prefix form derived in docs/math/kinematics.md).
+  for (Eigen::Index i = 0; i < screws.cols(); ++i) {
+    MotorBivector<T> S;
+    for (int k = 0; k < 6; ++k) S[k] = screws(k, i);
+    const Motor<T> d = S * M;
+    for (int k = 0; k < 8; ++k) J(k, i) = d[k];
+  }
+}
+
+template <class T, int N>
+template <class Screws, class Out>
+void Chain<T, N>::geometric_jacobian_from_screws(const Screws& screws,
+                                                 const Motor<T>& M,
+                                                 JacobianFrame frame,
+                                                 Out& J) {
+  // S = −½ (ω·E + v₀·E∞): ω = −2 S_E, v₀ = −2 S_∞ (velocity of the point at the world origin);
+  // the end-effector origin t moves with v = v₀ + ω × t.
+  const Eigen::Matrix<T, 3, 1> t = kinematics_detail::translation_of(M);
+  for (Eigen::Index i = 0; i < screws.cols(); ++i) {
+    const Eigen::Matrix<T, 3, 1> w(T(-2) * screws(0, i), T(-2) * screws(1, i), T(-2) * screws(2, i));
+    const Eigen::Matrix<T, 3, 1> v0(T(-2) * screws(3, i), T(-2) * screws(4, i),
+                                    T(-2) * screws(5, i));
+    const Eigen::Matrix<T, 3, 1> v(v0[0] + w[1] * t[2] - w[2] * t[1],
+                                   v0[1] + w[2] * t[0] - w[0] * t[2],
+                                   v0[2] + w[0] * t[1] - w[1] * t[0]);
+    J.template block<3, 1>(0, i) = v;
+    J.template block<3, 1>(3, i) = w;
+  }
+  if (frame == JacobianFrame::body) {
+    const Eigen::Matrix<T, 3, 3> Rt = kinematics_detail::rotation_of(M).transpose();
+    for (Eigen::Index i = 0; i < screws.cols(); ++i) {
+      J.template block<3, 1>(0, i) = Rt * J.template block<3, 1>(0, i);
+      J.template block<3, 1>(3, i) = Rt * J.template block<3, 1>(3, i);
+    }
+  }
+}
+
+template <class T, int N>
+template <class Derived>
+Motor<T> Chain<T, N>::end_effector(const Eigen::MatrixBase<Derived>& q,
+                                   MotorJacobian* J_m_q) const {
+  check_size(q);
+  if (J_m_q == nullptr) return forward(q, nullptr, nullptr);
+  Eigen::Matrix<T, 6, N> screws(6, dof());
+  const Motor<T> M = forward(q, nullptr, screws.data());
+  J_m_q->resize(8, dof());
+  motor_jacobian_from_screws(screws, M, *J_m_q);
+  return M;
+}
+
+template <class T, int N>
+template <class Derived>
+Motor<T> Chain<T, N>::end_effector(const Eigen::MatrixBase<Derived>& q,
+                                   GeometricJacobian* J_twist_q,
+                                   JacobianFrame frame) const {
+  check_size(q);
+  if (J_twist_q == nullptr) return forward(q, nullptr, nullptr);
+  Eigen::Matrix<T, 6, N> screws(6, dof());
+  const Motor<T> M = forward(q, nullptr, screws.data());
+  J_twist_q->resize(6, dof());
+  geometric_jacobian_from_screws(screws, M, frame, *J_twist_q);
+  return M;
+}
+
+template <class T, int N>
+template <class Derived>
+typename Chain<T, N>::MotorJacobian Chain<T, N>::motor_jacobian(
+    const Eigen::MatrixBase<Derived>& q) const {
+  MotorJacobian J(8, dof());
+  (void)end_effector(q, &J);
+  return J;
+}
+
+template <class T, int N>
+template <class Derived>
+typename Chain<T, N>::GeometricJacobian Chain<T, N>::geometric_jacobian(
+    const Eigen::MatrixBase<Derived>& q, JacobianFrame frame) const {
+  GeometricJacobian J(6, dof());
+  (void)end_effector(q, &J, frame);
+  return J;
+}
+
+template <class T, int N>
+template <class Derived>
+typename Chain<T, N>::Motors Chain<T, N>::link_motors(const Eigen::MatrixBase<Derived>& q) const {
+  check_size(q);
+  Motors out{};
+  kinematics_detail::resize(out, static_cast<std::size_t>(dof()));
+  (void)forward(q, out.data(), nullptr);
+  return out;
+}
+
+template <class T, int N>
+Motor<T> Chain<T, N>::frame_motor(const Motors& links, int index) const {
+  if (index < 0 || index >= static_cast<int>(frames_.size()))
+    fail("frame_motor: no frame " + std::to_string(index));
+  const FixedFrame<T>& f = frames_[static_cast<std::size_t>(index)];
+  const Motor<T>& carrier = f.body < 0 ? base_ : links[static_cast<std::size_t>(f.body)];
+  return carrier * f.offset;
+}
+
+template <class T, int N>
+template <class Derived>
+Motor<T> Chain<T, N>::frame_motor(const Eigen::MatrixBase<Derived>& q,
+                                  std::string_view frame) const {
+  check_size(q);
+  if (frame == base_link_) return base_;
+  if (frame == tool_name_) return end_effector(q);
+  const Motors links = link_motors(q);
+  for (int i = 0; i < dof(); ++i)
+    if (joints_[static_cast<std::size_t>(i)].link == frame) return links[static_cast<std::size_t>(i)];
+  const int index = frame_index(frame);
+  if (index < 0) fail("frame_motor: no frame named '" + std::string(frame) + "'");
+  return frame_motor(links, index);
+}
+
+template <class T, int N>
+template <class Derived>
+void Chain<T, N>::evaluate(const Eigen::MatrixBase<Derived>& q,
+                           Workspace& out,
+                           const KinematicsRequest& what) const {
+  check_size(q);
+  const Eigen::Index n = dof();
+  const bool need_screws = what.motor_jacobian || what.geometric_jacobian;
+  if (what.link_motors) kinematics_detail::resize(out.link_motors, static_cast<std::size_t>(n));
+  if (need_screws && out.joint_screws.cols() != n) out.joint_screws.resize(6, n);
+  out.end_effector = forward(q, what.link_motors ? out.link_motors.data() : nullptr,
+                             need_screws ? out.joint_screws.data() : nullptr);
+  if (what.motor_jacobian) {
+    if (out.J_m_q.cols() != n) out.J_m_q.resize(8, n);
+    motor_jacobian_from_screws(out.joint_screws, out.end_effector, out.J_m_q);
+  }
+  if (what.geometric_jacobian) {
+    if (out.J_twist_q.cols() != n) out.J_twist_q.resize(6, n);
+    geometric_jacobian_from_screws(out.joint_screws, out.end_effector, what.frame, out.J_twist_q);
+    out.frame = what.frame;
+  }
+}
+
+}  // namespace conga

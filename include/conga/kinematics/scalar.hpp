@@ -1,0 +1,19 @@
+#pragma once
+/// Scalar helpers for the kinematics module: the value part of a scalar (double, float or an
+/// autodiff type such as ceres::Jet), for checks that must not depend on derivatives.
+#include <type_traits>
+
+namespace conga::kinematics_detail {
+
+/// The real value of a scalar: itself for arithmetic types, `.a` (recursively) for ceres::Jet
+/// and other dual-number types that follow its layout.
+template <class T>
+[[nodiscard]] constexpr double value_of(const T& x) {
+  if constexpr (std::is_arithmetic_v<T>) {
+    return static_cast<double>(x);
+  } else {
+    return value_of(x.a);
+  }
+}
+
+}  // namespace conga::kinematics_detail
