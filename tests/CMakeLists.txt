@@ -15,7 +15,12 @@ function(conga_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
-foreach(module algebra kinematics urdf dynamics cdts optim render examples quickstart)
+# CONGA_TEST_MODULES narrows the suite while one module is being worked on (default: all).
+set(CONGA_TEST_MODULES "all" CACHE STRING "Test folders to build (semicolon list, or all)")
+foreach(module algebra kinematics robots urdf dynamics cdts optim render examples quickstart)
+  if(NOT CONGA_TEST_MODULES STREQUAL "all" AND NOT module IN_LIST CONGA_TEST_MODULES)
+    continue()
+  endif()
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()
