@@ -40,6 +40,7 @@
 #include "conga/kinematics/jacobian_frame.hpp"
 #include "conga/kinematics/joint.hpp"
 #include "conga/kinematics/link_inertial.hpp"
+#include "conga/kinematics/motor_parts.hpp"
 #include "conga/kinematics/scalar.hpp"
 
 namespace conga {
@@ -156,6 +157,8 @@ class Chain {
   [[nodiscard]] Configuration velocity_limits() const;
   [[nodiscard]] Configuration acceleration_limits() const;
   [[nodiscard]] Configuration effort_limits() const;
+  [[nodiscard]] Configuration jerk_limits() const;
+  [[nodiscard]] Configuration effort_rate_limits() const;
   /// q with every joint moved into its position limits (NaN stays NaN).
   template <class Derived>
   [[nodiscard]] Configuration clamp(const Eigen::MatrixBase<Derived>& q) const;

@@ -48,7 +48,7 @@ enum class JointType : unsigned char {
 }
 
 /// Limits of one joint, in rad, rad/s, rad/s², N·m for a revolute joint and m, m/s, m/s², N for
-/// a prismatic joint. An unknown bound is an infinity (the defaults): a continuous joint has
+/// a prismatic joint (jerk in rad/s³ or m/s³, effort rate in N·m/s or N/s). An unknown bound is an infinity (the defaults): a continuous joint has
 /// lower = −∞, upper = +∞. Invariant: lower ≤ upper, velocity/acceleration/effort ≥ 0, no NaN.
 template <class T>
 struct JointLimits {
@@ -57,6 +57,8 @@ struct JointLimits {
   T velocity = T(std::numeric_limits<double>::infinity());
   T acceleration = T(std::numeric_limits<double>::infinity());
   T effort = T(std::numeric_limits<double>::infinity());
+  T jerk = T(std::numeric_limits<double>::infinity());         ///< rad/s³ or m/s³
+  T effort_rate = T(std::numeric_limits<double>::infinity());  ///< N·m/s or N/s
 
   /// True when both position bounds are finite (false for a continuous joint).
   [[nodiscard]] bool has_position_limits() const {
@@ -78,7 +80,8 @@ struct JointLimits {
 
   template <class U>
   [[nodiscard]] JointLimits<U> cast() const {
-    return JointLimits<U>{U(lower), U(upper), U(velocity), U(acceleration), U(effort)};
+    return JointLimits<U>{U(lower), U(upper), U(velocity), U(acceleration), U(effort), U(jerk),
+                         U(effort_rate)};
   }
 };
 

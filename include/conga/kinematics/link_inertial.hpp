@@ -1,7 +1,10 @@
 #pragma once
 /// Mass properties of one rigid link: data only, the dynamics module interprets them.
+#include <type_traits>
+
 #include <Eigen/Core>
 
+#include "conga/kinematics/motor_parts.hpp"
 #include "conga/kinematics/scalar.hpp"
 
 namespace conga {
@@ -34,8 +37,8 @@ struct LinkInertial {
 template <class T>
 [[nodiscard]] LinkInertial<T> combine(const LinkInertial<T>& a,
                                       const LinkInertial<T>& b,
-                                      const Eigen::Matrix<T, 3, 3>& R_ab,
-                                      const Eigen::Matrix<T, 3, 1>& p_ab) {
+                                      const std::type_identity_t<Eigen::Matrix<T, 3, 3>>& R_ab,
+                                      const std::type_identity_t<Eigen::Matrix<T, 3, 1>>& p_ab) {
   using Vec3 = Eigen::Matrix<T, 3, 1>;
   using Mat3 = Eigen::Matrix<T, 3, 3>;
   const T mass = a.mass + b.mass;
@@ -52,6 +55,15 @@ template <class T>
   out.inertia = a.inertia + shift(a.mass, a.com - c) + R_ab * b.inertia * R_ab.transpose() +
                 shift(b.mass, cb - c);
   return out;
+}
+
+/// The same, with the pose of b's frame in a's frame given as a unit motor.
+template <class T>
+[[nodiscard]] LinkInertial<T> combine(const LinkInertial<T>& a,
+                                      const LinkInertial<T>& b,
+                                      const Motor<T>& a_from_b) {
+  return combine(a, b, kinematics_detail::rotation_of(a_from_b),
+                 kinematics_detail::translation_of(a_from_b));
 }
 
 }  // namespace conga

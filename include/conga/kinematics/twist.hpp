@@ -15,6 +15,7 @@
 #include "conga/algebra/operations.hpp"
 #include "conga/algebra/products.hpp"
 #include "conga/kinematics/jacobian_frame.hpp"
+#include "conga/kinematics/motor_parts.hpp"
 
 namespace conga {
 
@@ -32,8 +33,7 @@ template <class T>
   out.template head<3>() = v0 + w.cross(t);
   out.template tail<3>() = w;
   if (frame == JacobianFrame::body) {
-    const Eigen::Quaternion<T> r(M[0], -M[1], -M[2], -M[3]);
-    const Eigen::Matrix<T, 3, 3> Rt = r.toRotationMatrix().transpose();
+    const Eigen::Matrix<T, 3, 3> Rt = kinematics_detail::rotation_of(M).transpose();
     out.template head<3>() = Rt * out.template head<3>();
     out.template tail<3>() = Rt * out.template tail<3>();
   }
@@ -47,8 +47,7 @@ template <class T>
                                                     JacobianFrame frame) {
   Eigen::Matrix<T, 3, 1> v = twist.template head<3>(), w = twist.template tail<3>();
   if (frame == JacobianFrame::body) {
-    const Eigen::Quaternion<T> r(M[0], -M[1], -M[2], -M[3]);
-    const Eigen::Matrix<T, 3, 3> R = r.toRotationMatrix();
+    const Eigen::Matrix<T, 3, 3> R = kinematics_detail::rotation_of(M);
     v = R * v;
     w = R * w;
   }

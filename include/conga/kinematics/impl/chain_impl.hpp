@@ -1,6 +1,7 @@
 #pragma once
 /// Implementation of conga::Chain (included by conga/kinematics/chain.hpp only).
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 namespace conga {
@@ -24,28 +25,6 @@ Rotor<T> alignment_rotor(const Eigen::Matrix<T, 3, 1>& n) {
   if (!(value_of(w) > 1e-9)) return rotor_from_quaternion(T(0), T(1), T(0), T(0));  // π about x
   const T inv = T(1) / sqrt(w * w + n[0] * n[0] + n[1] * n[1]);
   return rotor_from_quaternion(w * inv, -n[1] * inv, n[0] * inv, T(0));
-}
-
-template <class T>
-Eigen::Matrix<T, 3, 3> rotation_of(const Motor<T>& M) {
-  const T w = M[0], x = -M[1], y = -M[2], z = -M[3];
-  Eigen::Matrix<T, 3, 3> R;
-  R << T(1) - T(2) * (y * y + z * z), T(2) * (x * y - w * z), T(2) * (x * z + w * y),
-      T(2) * (x * y + w * z), T(1) - T(2) * (x * x + z * z), T(2) * (y * z - w * x),
-      T(2) * (x * z - w * y), T(2) * (y * z + w * x), T(1) - T(2) * (x * x + y * y);
-  return R;
-}
-
-template <class T>
-Eigen::Matrix<T, 3, 1> translation_of(const Motor<T>& M) {
-  // M = T R with T = 1 − ½ t e∞, so M R̃ = T (rotor part has unit norm): t = −2 (M R̃)_∞.
-  const Motor<T> Tr = M * reverse(rotor_part(M));
-  return {T(-2) * Tr[4], T(-2) * Tr[5], T(-2) * Tr[6]};
-}
-
-template <class T>
-Motor<T> motor_from(const Rotor<T>& R) {
-  return Motor<T>{{R[0], R[1], R[2], R[3], T(0), T(0), T(0), T(0)}};
 }
 
 }  // namespace kinematics_detail
@@ -133,14 +112,19 @@ Chain<T, N>::Chain(ChainDefinition<T> def)
     if (std::isnan(lo) || std::isnan(hi) || lo > hi)
       fail(label + ": position limits are NaN or lower > upper");
     if (std::isnan(value_of(j.limits.velocity)) || std::isnan(value_of(j.limits.acceleration)) ||
-        std::isnan(value_of(j.limits.effort)) || value_of(j.limits.velocity) < 0.0 ||
-        value_of(j.limits.acceleration) < 0.0 || value_of(j.limits.effort) < 0.0)
-      fail(label + ": velocity, acceleration and effort limits must be >= 0");
+        std::isnan(value_of(j.limits.effort)) || std::isnan(value_of(j.limits.jerk)) ||
+        std::isnan(value_of(j.limits.effort_rate)) || value_of(j.limits.velocity) < 0.0 ||
+        value_of(j.limits.acceleration) < 0.0 || value_of(j.limits.effort) < 0.0 ||
+        value_of(j.limits.jerk) < 0.0 || value_of(j.limits.effort_rate) < 0.0)
+      fail(label + ": velocity, acceleration, jerk, effort and effort-rate limits must be >= 0");
     ++body;
     Joint<T>& out = joints_[static_cast<std::size_t>(body)];
     out = std::move(j);
     if (out.link.empty()) out.link = out.name;
-    out.axis = out.axis / T(length);
+    // Renormalise only what is not already unit, so that a chain rebuilt from its own
+    // definition (cast, definition()) is bit-identical.
+    if (std::abs(length - 1.0) > 4 * std::numeric_limits<double>::epsilon())
+      out.axis = out.axis / T(length);
     out.origin = eval(pending * out.origin);
     pending = identity_motor<T>();
   }
@@ -264,6 +248,8 @@ CONGA_CHAIN_LIMIT_VECTOR(upper_limits, upper)
 CONGA_CHAIN_LIMIT_VECTOR(velocity_limits, velocity)
 CONGA_CHAIN_LIMIT_VECTOR(acceleration_limits, acceleration)
 CONGA_CHAIN_LIMIT_VECTOR(effort_limits, effort)
+CONGA_CHAIN_LIMIT_VECTOR(jerk_limits, jerk)
+CONGA_CHAIN_LIMIT_VECTOR(effort_rate_limits, effort_rate)
 #undef CONGA_CHAIN_LIMIT_VECTOR
 
 template <class T, int N>
@@ -338,7 +324,7 @@ Motor<T> Chain<T, N>::forward(const Eigen::MatrixBase<Derived>& q,
       P = P * ZTranslator{{T(1), T(-0.5) * qi}};
     }
     if (links != nullptr) {
-      links[i] = s.aligned ? P : Motor<T>(P * s.alignment);
+      links[i] = s.aligned ? P : Motor<T>(P * ~s.alignment);  // joint frame = P_i Ã_i
     }
     if (screws != nullptr) {
       // S_i = P_i B P̃_i with B = −½ e12 (rotation about the canonical z) or −½ e3∞.
