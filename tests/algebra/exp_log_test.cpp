@@ -77,6 +77,11 @@ template <int R, int C>
 Mat to_mat(const Jacobian<double, R, C>& J) {
   return Mat(to_eigen(J));
 }
+std::string scientific(double x) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.3g", x);
+  return buffer;
+}
 /// Largest |a_i − b_i| / (1 + |b_i|).
 double mixed_error(const Vec& a, const Vec& b) {
   return conga::test::max_mixed_error(Mat(a), Mat(b));
@@ -346,8 +351,8 @@ TEST(ExpLogSeries, ContinuousAcrossThresholds) {
       }
     }
   }
-  RecordProperty("worst_value_jump", std::to_string(worst_value));
-  RecordProperty("worst_jacobian_jump", std::to_string(worst_jacobian));
+  RecordProperty("worst_value_jump", scientific(worst_value));
+  RecordProperty("worst_jacobian_jump", scientific(worst_jacobian));
   std::printf("worst jump across a series threshold: value %.3g, Jacobian %.3g\n", worst_value,
               worst_jacobian);
   EXPECT_LT(worst_value, 1e-15);
@@ -360,11 +365,14 @@ TEST(ExpLog, ScrewExpMatchesDualQuaternionPowerSeries) {
   std::mt19937 rng(1);
   std::vector<NamedBivector> cases = singular_bivectors();
   for (int i = 0; i < 300; ++i) cases.push_back({"random " + std::to_string(i), random_bivector(rng, 8.0)});
+  double worst = 0;
   for (const auto& [name, B] : cases) {
     const Vec ours = to_vec(exp(B));
     const Vec reference = to_vec(to_motor(dq_exp(generator(B))));
+    worst = std::max(worst, mixed_error(ours, reference));
     EXPECT_LT(mixed_error(ours, reference), 1e-13) << name;
   }
+  RecordProperty("worst_error", scientific(worst));
 }
 
 TEST(ExpLog, RotorPartMatchesEigenAngleAxis) {
@@ -418,12 +426,33 @@ TEST(ExpLog, ExpOfLogIsTheMotorUpToSign) {
   // Unit: m0 m7 = m1 m4 + m2 m5 + m3 m6, so with m0 = 0 the e∞ part is orthogonal to v.
   const Motor<double> rotation_by_pi({0.0, 0.6, 0.0, 0.8, 0.8, 0.5, -0.6, 0.3});
   cases.push_back({"angle pi exactly (scalar part 0)", rotation_by_pi, 0});
+  double worst = 0;
   for (const auto& c : cases) {
     // Unit motors only: the round-off cases are within 4e-16 of the manifold.
     const double sign = c.M[0] < 0 ? -1.0 : 1.0;
     const Vec expected = sign * to_vec(c.M);
-    EXPECT_LT(mixed_error(to_vec(exp(log(c.M))), expected), 2e-15) << c.name;
-    EXPECT_LT(mixed_error(to_vec(exp_decoupled(log_decoupled(c.M))), expected), 2e-15) << c.name;
+    const double screw = mixed_error(to_vec(exp(log(c.M))), expected);
+    const double decoupled = mixed_error(to_vec(exp_decoupled(log_decoupled(c.M))), expected);
+    worst = std::max({worst, screw, decoupled});
+    EXPECT_LT(screw, 2e-15) << c.name;
+    EXPECT_LT(decoupled, 2e-15) << c.name;
+  }
+  RecordProperty("worst_error", scientific(worst));
+}
+
+/// Off the manifold, exp(log M) is the closest unit motor: log drops exactly the scale λ and the
+/// dual scale μ of M = λ(1 + εμ)N (docs/math/exp_log.md, "exp after log").
+TEST(ExpLog, ExpOfLogOffTheManifoldIsTheNormalizedMotor) {
+  std::mt19937 rng(18);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int i = 0; i < 300; ++i) {
+    Motor<double> M = random_unit_motor(rng);
+    const double lambda = 0.3 + 2 * std::abs(u(rng));
+    for (auto& c : M.c) c = lambda * c + 0.2 * u(rng);
+    const double sign = M[0] < 0 ? -1.0 : 1.0;
+    const Vec expected = sign * to_vec(normalized(M));
+    EXPECT_LT(mixed_error(to_vec(exp(log(M))), expected), 2e-15);
+    EXPECT_LT(mixed_error(to_vec(exp_decoupled(log_decoupled(M))), expected), 2e-15);
   }
 }
 
@@ -433,10 +462,15 @@ TEST(ExpLog, LogOfExpIsTheBivectorInThePrincipalRange) {
   for (const auto& c : singular_bivectors())
     if (std::hypot(c.B[0], c.B[1], c.B[2]) < kPi / 2) cases.push_back(c);
   for (int i = 0; i < 300; ++i) cases.push_back({"random", random_bivector(rng, kPi - 1e-6)});
+  double worst = 0;
   for (const auto& [name, B] : cases) {
-    EXPECT_LT(mixed_error(to_vec(log(exp(B))), to_vec(B)), 1e-13) << name;
-    EXPECT_LT(mixed_error(to_vec(log_decoupled(exp_decoupled(B))), to_vec(B)), 1e-13) << name;
+    const double screw = mixed_error(to_vec(log(exp(B))), to_vec(B));
+    const double decoupled = mixed_error(to_vec(log_decoupled(exp_decoupled(B))), to_vec(B));
+    worst = std::max({worst, screw, decoupled});
+    EXPECT_LT(screw, 1e-13) << name;
+    EXPECT_LT(decoupled, 1e-13) << name;
   }
+  RecordProperty("worst_error", scientific(worst));
   // Beyond the principal range the log returns the other hemisphere's generator of the same
   // motion: rotation angle 2π − φ about the opposite axis.
   const Eigen::Vector3d axis(0, 0, 1);
@@ -488,19 +522,23 @@ TEST(ExpLogJacobian, ExpMatchesFiniteDifferences) {
   const auto f_decoupled = [](const Vec& x) {
     return to_vec(exp_decoupled(MotorBivector<double>(to_array<6>(x))));
   };
+  double worst = 0;
   for (const auto& [name, B] : cases) {
     Jacobian<double, 8, 6> J;
     (void)exp(B, &J);
-    EXPECT_TRUE(conga::test::jacobian_near(to_mat(J), conga::test::central_difference(f_screw, to_vec(B)),
-                                           1e-8, "J_exp " + name));
+    const Mat numeric = conga::test::central_difference(f_screw, to_vec(B));
+    worst = std::max(worst, conga::test::max_mixed_error(to_mat(J), numeric));
+    EXPECT_TRUE(conga::test::jacobian_near(to_mat(J), numeric, 1e-8, "J_exp " + name));
     EXPECT_TRUE(conga::test::jacobian_near(to_mat(jacobian_exp(B)), to_mat(J), 0.0, "jacobian_exp"));
     (void)exp_decoupled(B, &J);
-    EXPECT_TRUE(conga::test::jacobian_near(to_mat(J),
-                                           conga::test::central_difference(f_decoupled, to_vec(B)),
-                                           1e-8, "J_exp_decoupled " + name));
+    const Mat numeric_decoupled = conga::test::central_difference(f_decoupled, to_vec(B));
+    worst = std::max(worst, conga::test::max_mixed_error(to_mat(J), numeric_decoupled));
+    EXPECT_TRUE(conga::test::jacobian_near(to_mat(J), numeric_decoupled, 1e-8,
+                                           "J_exp_decoupled " + name));
     EXPECT_TRUE(conga::test::jacobian_near(to_mat(jacobian_exp_decoupled(B)), to_mat(J), 0.0,
                                            "jacobian_exp_decoupled"));
   }
+  RecordProperty("worst_fd_error", scientific(worst));
 }
 
 TEST(ExpLogJacobian, LogMatchesFiniteDifferences) {
@@ -520,20 +558,24 @@ TEST(ExpLogJacobian, LogMatchesFiniteDifferences) {
   const auto f_decoupled = [](const Vec& x) {
     return to_vec(log_decoupled(Motor<double>(to_array<8>(x))));
   };
+  double worst = 0;
   for (const auto& c : cases) {
     Jacobian<double, 6, 8> J;
     (void)log(c.M, &J);
-    EXPECT_TRUE(conga::test::jacobian_near(
-        to_mat(J), conga::test::central_difference(f_screw, to_vec(c.M), c.fd_step), 1e-7,
-        "J_log " + c.name));
+    const Mat numeric = conga::test::central_difference(f_screw, to_vec(c.M), c.fd_step);
+    worst = std::max(worst, conga::test::max_mixed_error(to_mat(J), numeric));
+    EXPECT_TRUE(conga::test::jacobian_near(to_mat(J), numeric, 1e-7, "J_log " + c.name));
     EXPECT_TRUE(conga::test::jacobian_near(to_mat(jacobian_log(c.M)), to_mat(J), 0.0, "jacobian_log"));
     (void)log_decoupled(c.M, &J);
-    EXPECT_TRUE(conga::test::jacobian_near(
-        to_mat(J), conga::test::central_difference(f_decoupled, to_vec(c.M), c.fd_step), 1e-7,
-        "J_log_decoupled " + c.name));
+    const Mat numeric_decoupled =
+        conga::test::central_difference(f_decoupled, to_vec(c.M), c.fd_step);
+    worst = std::max(worst, conga::test::max_mixed_error(to_mat(J), numeric_decoupled));
+    EXPECT_TRUE(conga::test::jacobian_near(to_mat(J), numeric_decoupled, 1e-7,
+                                           "J_log_decoupled " + c.name));
     EXPECT_TRUE(conga::test::jacobian_near(to_mat(jacobian_log_decoupled(c.M)), to_mat(J), 0.0,
                                            "jacobian_log_decoupled"));
   }
+  RecordProperty("worst_fd_error", scientific(worst));
 }
 
 TEST(ExpLogJacobian, LogJacobianTimesExpJacobianIsIdentity) {
@@ -554,7 +596,7 @@ TEST(ExpLogJacobian, LogJacobianTimesExpJacobianIsIdentity) {
       EXPECT_LT(e, 1e-12) << c.name << (chart ? " decoupled" : " screw");
     }
   }
-  RecordProperty("worst_identity_error", std::to_string(worst));
+  RecordProperty("worst_identity_error", scientific(worst));
 }
 
 // ---- singular points: finite, exact where exactness is possible -------------------------------
@@ -718,6 +760,7 @@ TEST(ExpLogScalarTypes, JetDerivativesEqualAnalyticJacobians) {
   using J6 = ceres::Jet<double, 6>;
   using J8 = ceres::Jet<double, 8>;
   std::mt19937 rng(17);
+  double worst = 0;
   std::vector<NamedBivector> bivectors = singular_bivectors();
   for (int i = 0; i < 200; ++i) bivectors.push_back({"random", random_bivector(rng, 8.0)});
   for (const auto& [name, B] : bivectors) {
@@ -729,6 +772,7 @@ TEST(ExpLogScalarTypes, JetDerivativesEqualAnalyticJacobians) {
       const Motor<J6> M = chart ? exp_decoupled(Bj) : exp(Bj);
       Mat from_jet(8, 6);
       for (int r = 0; r < 8; ++r) from_jet.row(r) = M[r].v.transpose();
+      worst = std::max(worst, conga::test::max_mixed_error(from_jet, to_mat(J)));
       EXPECT_TRUE(conga::test::jacobian_near(from_jet, to_mat(J), 1e-12,
                                              (chart ? "Jet exp_decoupled " : "Jet exp ") + name));
     }
@@ -744,10 +788,12 @@ TEST(ExpLogScalarTypes, JetDerivativesEqualAnalyticJacobians) {
       const MotorBivector<J8> B = chart ? log_decoupled(Mj) : log(Mj);
       Mat from_jet(6, 8);
       for (int r = 0; r < 6; ++r) from_jet.row(r) = B[r].v.transpose();
+      worst = std::max(worst, conga::test::max_mixed_error(from_jet, to_mat(J)));
       EXPECT_TRUE(conga::test::jacobian_near(from_jet, to_mat(J), 1e-12,
                                              (chart ? "Jet log_decoupled " : "Jet log ") + c.name));
     }
   }
+  RecordProperty("worst_error", scientific(worst));
 }
 #endif
 

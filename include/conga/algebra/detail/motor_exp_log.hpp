@@ -412,17 +412,23 @@ template <class T>
 
 // ---- powers: exp(α log M), the CDTS's M_{r/2} = motor_power(M_r, ½) (paper eq. 8, 10) ----------
 
-/// C = A B for row-major Jacobians.
-template <class T, int R, int K, int C>
-[[nodiscard]] inline Jacobian<T, R, C> jacobian_product(const Jacobian<T, R, K>& A,
-                                                        const Jacobian<T, K, C>& B) {
-  Jacobian<T, R, C> out;
-  for (int r = 0; r < R; ++r)
-    for (int c = 0; c < C; ++c) {
-      T sum(0);
-      for (int k = 0; k < K; ++k) sum += A(r, k) * B(k, c);
-      out(r, c) = sum;
+/// α J_exp J_log (8×8) for the Jacobians of either chart, using their zero blocks: the rotor rows
+/// 0–3 of J_exp do not depend on the e∞ columns 3–5, and the rotation rows 0–2 of J_log do not
+/// depend on the dual columns 4–7. So the product's block (rows 0–3, columns 4–7) is zero and
+/// 192 of the 384 multiply-adds are skipped.
+template <class T>
+[[nodiscard]] inline Jacobian<T, 8, 8> chain_exp_log_jacobians(const Jacobian<T, 8, 6>& E,
+                                                               const Jacobian<T, 6, 8>& L,
+                                                               const T& alpha) {
+  Jacobian<T, 8, 8> out;  // zero-initialised
+  for (int r = 0; r < 8; ++r) {
+    const int k_end = r < 4 ? 3 : 6;
+    for (int k = 0; k < k_end; ++k) {
+      const T a = alpha * E(r, k);
+      const int c_end = k < 3 ? 4 : 8;
+      for (int c = 0; c < c_end; ++c) out(r, c) += a * L(k, c);
     }
+  }
   return out;
 }
 
@@ -437,8 +443,7 @@ template <class T>
   if (!J_out_m) return exp_screw(b);
   Jacobian<T, 8, 6> J_out_b;
   const std::array<T, 8> out = exp_screw(b, &J_out_b);
-  *J_out_m = jacobian_product(J_out_b, J_b_m);
-  for (auto& c : J_out_m->data) c = alpha * c;
+  *J_out_m = chain_exp_log_jacobians(J_out_b, J_b_m, alpha);
   return out;
 }
 
@@ -453,8 +458,7 @@ template <class T>
   if (!J_out_m) return exp_decoupled(b);
   Jacobian<T, 8, 6> J_out_b;
   const std::array<T, 8> out = exp_decoupled(b, &J_out_b);
-  *J_out_m = jacobian_product(J_out_b, J_b_m);
-  for (auto& c : J_out_m->data) c = alpha * c;
+  *J_out_m = chain_exp_log_jacobians(J_out_b, J_b_m, alpha);
   return out;
 }
 
