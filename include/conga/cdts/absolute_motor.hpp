@@ -1,0 +1,129 @@
+#pragma once
+/// The absolute motor of the cooperative dual-task space (paper eq. 8–10) and its translator
+/// (needed by eq. 25).
+///
+///   M_{r/2} = exp(½ log M_r),   M_a = M2 M_{r/2},
+///   J_ma_q = M2 J_{r/2} + [0 | J2 M_{r/2}],   J_{r/2} = J_exp(½ log M_r) ½ J_log(M_r) J_mr_q.
+///
+/// Chart::decoupled (the default) halves the relative rotation angle about the origin of frame 2
+/// and the relative translation separately: the absolute position is then exactly the midpoint of
+/// the two end-effector positions and the absolute orientation is the slerp midpoint of the two
+/// orientations (the DQ-CDTS absolute pose). Chart::screw takes the screw logarithm:
+/// M_{r/2} M_{r/2} = M_r, the half of the constant-twist motion from frame 2 to frame 1.
+///
+/// Hemisphere: the logarithms take the rotor part with scalar part ≥ 0 (−M_r instead of M_r
+/// otherwise, the same motion), so the half rotation is by θ/2 with θ ∈ [0, π] the relative
+/// rotation angle, about the relative axis. Both charts are smooth for θ < π; at θ = π exactly the
+/// two half motions about ±n are equally valid and the result jumps between them (no NaN: the
+/// choice is the algebra's log at scalar part 0). The half motor does not depend on the signs of
+/// M1 and M2 (M_r and −M_r give the same M_{r/2}); M_a has the sign of M2.
+#include "conga/algebra/eigen.hpp"
+#include "conga/algebra/exp_log.hpp"
+#include "conga/cdts/jacobian_products.hpp"
+#include "conga/cdts/relative_motor.hpp"
+#include "conga/cdts/types.hpp"
+
+namespace conga::cdts {
+
+/// M_{r/2} = exp(½ log M_r) in the given chart (eq. 8), and J_h_mr = ∂M_{r/2}/∂M_r (8×8) =
+/// J_exp(½ log M_r) · ½ · J_log(M_r), the matrix product of eq. 10.
+template <class T>
+[[nodiscard]] Motor<T> half_motor(const Motor<T>& M_r,
+                                  Chart chart = Chart::decoupled,
+                                  Eigen::Matrix<T, 8, 8>* J_h_mr = nullptr) {
+  if (J_h_mr == nullptr)
+    return chart == Chart::decoupled ? motor_power_decoupled(M_r, T(0.5))
+                                     : motor_power(M_r, T(0.5));
+  Jacobian<T, 8, 8> J;
+  const Motor<T> H = chart == Chart::decoupled ? motor_power_decoupled(M_r, T(0.5), &J)
+                                               : motor_power(M_r, T(0.5), &J);
+  *J_h_mr = to_eigen(J);
+  return H;
+}
+
+/// M_a = M2 M_{r/2} from an already computed relative motor and its Jacobian (so that asking for
+/// both costs one relative Jacobian). J_mr_q is 8 × (N1 + N2), columns [q1 | q2]; J_ma_q gets the
+/// same shape (eq. 9).
+template <class T, int N2, class DerivedJr>
+Motor<T> absolute_motor(const Motor<T>& M_r,
+                        const Eigen::MatrixBase<DerivedJr>& J_mr_q,
+                        const ArmKinematics<T, N2>& arm2,
+                        Chart chart,
+                        MotorJacobian<T, DerivedJr::ColsAtCompileTime>* J_ma_q) {
+  const Motor<T>& M2 = arm2.motor;
+  if (J_ma_q == nullptr) return M2 * half_motor(M_r, chart);
+  Eigen::Matrix<T, 8, 8> J_h_mr;
+  const Motor<T> H = half_motor(M_r, chart, &J_h_mr);
+  const Eigen::Index n = J_mr_q.cols(), n2 = arm2.joints(), n1 = n - n2;
+  J_ma_q->resize(8, n);
+  // J_{r/2} = J_h_mr J_mr_q (eq. 10), then M2 J_{r/2} column by column; arm 2's columns also
+  // get J2 M_{r/2} (eq. 9), since M2 itself depends on q2.
+  const MotorJacobian<T, DerivedJr::ColsAtCompileTime> J_half_q = J_h_mr * J_mr_q;
+  left_product_columns<masks::motor>(M2, J_half_q.leftCols(n1), J_ma_q->leftCols(n1));
+  for (Eigen::Index j = 0; j < n2; ++j) {
+    const auto dH = jacobian_detail::read_column<T, masks::motor>(J_half_q, n1 + j);
+    const auto dM2 = jacobian_detail::read_column<T, masks::motor>(arm2.jacobian, j);
+    jacobian_detail::write_column(*J_ma_q, n1 + j, Motor<T>(M2 * dH + dM2 * H));
+  }
+  return M2 * H;
+}
+
+/// M_a = M2 exp(½ log(M̃2 M1)) (eq. 8) with its Jacobian (eq. 9–10), 8 × (N1 + N2).
+template <class T, int N1, int N2>
+Motor<T> absolute_motor(const ArmKinematics<T, N1>& arm1,
+                        const ArmKinematics<T, N2>& arm2,
+                        Chart chart = Chart::decoupled,
+                        MotorJacobian<T, joint_sum(N1, N2)>* J_ma_q = nullptr) {
+  if (J_ma_q == nullptr)
+    return arm2.motor * half_motor(relative_motor(arm1.motor, arm2.motor), chart);
+  MotorJacobian<T, joint_sum(N1, N2)> J_mr_q;
+  const Motor<T> M_r = relative_motor(arm1, arm2, &J_mr_q);
+  return absolute_motor(M_r, J_mr_q, arm2, chart, J_ma_q);
+}
+
+/// The translator of a motor, T = 1 + ⟨M R̃⟩_{e1∞,e2∞,e3∞} with R the rotor part of M: the
+/// motion M = T R without its rotation (T = 1 − ½ t e∞, t the position of M's frame). Its
+/// scalar part is exactly 1. With the Jacobian from ∂M/∂q (4 × N, coefficients {1, e1∞, e2∞,
+/// e3∞}; the first row is zero).
+template <class T, class DerivedJ>
+Translator<T> translator_part(
+    const Motor<T>& M,
+    const Eigen::MatrixBase<DerivedJ>& J_m_q,
+    MultivectorJacobian<T, masks::translator, DerivedJ::ColsAtCompileTime>* J_t_q) {
+  const Rotor<T> R = rotor_part(M);
+  if (J_t_q != nullptr) {
+    J_t_q->resize(4, J_m_q.cols());
+    const Motor<T>& Mc = M;
+    map_columns<T, masks::motor>(J_m_q, *J_t_q, [&](const Motor<T>& dM) {
+      Translator<T> dT =
+          project<masks::translation_bivector>(dM * reverse(R) + Mc * reverse(rotor_part(dM)));
+      dT[0] = T(0);
+      return dT;
+    });
+  }
+  Translator<T> out = project<masks::translation_bivector>(M * reverse(R));
+  out[0] = T(1);
+  return out;
+}
+template <class T>
+[[nodiscard]] Translator<T> translator_part(const Motor<T>& M) {
+  Translator<T> out = project<masks::translation_bivector>(M * reverse(rotor_part(M)));
+  out[0] = T(1);
+  return out;
+}
+
+/// The absolute translator T_a (eq. 25): the translation part of M_a, which moves the world
+/// origin to the absolute position (for Chart::decoupled the midpoint of the end effectors).
+template <class T, int N1, int N2>
+Translator<T> absolute_translator(
+    const ArmKinematics<T, N1>& arm1,
+    const ArmKinematics<T, N2>& arm2,
+    Chart chart = Chart::decoupled,
+    MultivectorJacobian<T, masks::translator, joint_sum(N1, N2)>* J_ta_q = nullptr) {
+  if (J_ta_q == nullptr) return translator_part(absolute_motor(arm1, arm2, chart));
+  MotorJacobian<T, joint_sum(N1, N2)> J_ma_q;
+  const Motor<T> M_a = absolute_motor(arm1, arm2, chart, &J_ma_q);
+  return translator_part(M_a, J_ma_q, J_ta_q);
+}
+
+}  // namespace conga::cdts

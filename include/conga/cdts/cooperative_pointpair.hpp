@@ -1,0 +1,69 @@
+#pragma once
+/// End-effector points and the cooperative pointpair (paper eq. 11–14).
+///
+///   X_k = M_k e0 M̃_k,   P = X1 ∧ X2,   J_p_q = [J_x1 ∧ X2 | X1 ∧ J_x2]
+///
+/// with J_xk = ∂X_k/∂q_k = 2⟨(∂M_k) e0 M̃_k⟩₁ (the two terms of eq. 13 resp. 14 are reverses of
+/// each other, see jacobian_products.hpp). Each column block depends on its own arm only, which is
+/// why the pointpair Jacobian is not the stack of the two point Jacobians: arm 1's columns are
+/// wedged with arm 2's current point and vice versa (section III-B).
+///
+/// Coincident end effectors (X1 = X2): P = 0 exactly and J_p_q stays finite (it is the wedge of
+/// finite vectors), but both blocks then lie in the span of X1 ∧ (·), so the residuals built on P
+/// (eq. 17, 19) vanish whatever the target and their Jacobians lose rank — the singularity of
+/// section III-B. Nothing here divides by |P|, so no NaN arises.
+#include "conga/algebra/point.hpp"
+#include "conga/algebra/versor.hpp"
+#include "conga/cdts/jacobian_products.hpp"
+#include "conga/cdts/types.hpp"
+
+namespace conga::cdts {
+
+/// X = M e0 M̃: the conformal point (weight 1) at the origin of the end-effector frame.
+template <class T>
+[[nodiscard]] Point<T> end_effector_point(const Motor<T>& M) {
+  return apply(M, origin<T>());
+}
+
+/// X_k with J_x_q = ∂X_k/∂q_k (5 × N, rows {e1, e2, e3, e0, e∞}; the e0 row is zero up to rounding,
+/// since the weight of M e0 M̃ is the squared norm of the rotor part).
+template <class T, int N>
+Point<T> end_effector_point(const ArmKinematics<T, N>& arm,
+                            MultivectorJacobian<T, masks::point, N>* J_x_q = nullptr) {
+  if (J_x_q == nullptr) return end_effector_point(arm.motor);
+  J_x_q->resize(5, arm.joints());
+  return sandwich_jacobian(arm.motor, arm.jacobian, origin<T>(), *J_x_q);
+}
+
+/// P = X1 ∧ X2 from the two points and their Jacobians (any column counts), J_p_q (10 × (N1+N2),
+/// rows = the 10 grade-2 blades in blade order {e23, e31, e12, e1∞, e2∞, e3∞, e01, e02, e03, e0∞}).
+template <class T, class D1, class D2, int N>
+PointPair<T> cooperative_pointpair(const Point<T>& X1,
+                                   const Eigen::MatrixBase<D1>& J_x1_q1,
+                                   const Point<T>& X2,
+                                   const Eigen::MatrixBase<D2>& J_x2_q2,
+                                   MultivectorJacobian<T, masks::point_pair, N>* J_p_q) {
+  if (J_p_q != nullptr) {
+    const Eigen::Index n1 = J_x1_q1.cols(), n2 = J_x2_q2.cols();
+    J_p_q->resize(10, n1 + n2);
+    outer_left_columns<masks::point>(J_x1_q1, X2, J_p_q->leftCols(n1));    // eq. 13
+    outer_right_columns<masks::point>(X1, J_x2_q2, J_p_q->rightCols(n2));  // eq. 14
+  }
+  return X1 ^ X2;
+}
+
+/// P = (M1 e0 M̃1) ∧ (M2 e0 M̃2) (eq. 11) with J_p_q (eq. 12–14), columns [q1 | q2].
+template <class T, int N1, int N2>
+PointPair<T> cooperative_pointpair(
+    const ArmKinematics<T, N1>& arm1,
+    const ArmKinematics<T, N2>& arm2,
+    MultivectorJacobian<T, masks::point_pair, joint_sum(N1, N2)>* J_p_q = nullptr) {
+  if (J_p_q == nullptr) return end_effector_point(arm1.motor) ^ end_effector_point(arm2.motor);
+  MultivectorJacobian<T, masks::point, N1> J_x1;
+  MultivectorJacobian<T, masks::point, N2> J_x2;
+  const Point<T> X1 = end_effector_point(arm1, &J_x1);
+  const Point<T> X2 = end_effector_point(arm2, &J_x2);
+  return cooperative_pointpair(X1, J_x1, X2, J_x2, J_p_q);
+}
+
+}  // namespace conga::cdts

@@ -1,0 +1,436 @@
+#pragma once
+/// A dual-arm system and its evaluation workspace: every CDTS quantity at one configuration,
+/// computed on demand and at most once.
+///
+///   cdts::DualArm<double, 7, 7> system(rig.arm1, rig.arm2);   // chains with their base motors
+///   cdts::DualArmWorkspace<double, 7, 7> ws(system);
+///   ws.set_configuration(q);                 // q = [q1; q2], 14 entries
+///   const Motor<double>& M_a = ws.absolute_motor();          // FK of both arms, M_r, M_a
+///   const auto& J_p = ws.cooperative_pointpair_jacobian();  // reuses both arms' FK Jacobians
+///
+/// Base motors: each chain carries its own base motor (world ← base link, `Chain::set_base`), so
+/// M1 and M2 are world-frame end-effector motors and every CDTS quantity is in the world frame.
+///
+/// Caching: `set_configuration` only stores q. The first accessor that needs an arm's FK runs it
+/// (motor only, or motor and 8×N Jacobian when a Jacobian is asked for); each derived quantity
+/// (relative motor, absolute motor per chart, translator, points, pointpair, with or without
+/// Jacobian) is computed the first time it is asked for and kept until q changes. Setting a q equal
+/// (bitwise) to the current one keeps everything, so several residual terms sharing one workspace
+/// compute the kinematics once per solver evaluation. References returned by accessors stay valid
+/// until the next `set_configuration` with a different q. A workspace is not thread-safe; use one
+/// per thread.
+///
+/// Column order of every Jacobian: [q1 | q2], arm 1's N1 joints first.
+#include <Eigen/Core>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+#include "conga/cdts/absolute_motor.hpp"
+#include "conga/cdts/cooperative_pointpair.hpp"
+#include "conga/cdts/relative_motor.hpp"
+#include "conga/cdts/types.hpp"
+#include "conga/kinematics/chain.hpp"
+#include "conga/kinematics/twist.hpp"
+
+namespace conga::cdts {
+
+/// Two serial chains, each with its base motor. Joint counts may differ (e.g. 7 + 6) and may be
+/// Eigen::Dynamic.
+template <class T, int N1, int N2>
+class DualArm {
+ public:
+  using Scalar = T;
+  using Chain1 = Chain<T, N1>;
+  using Chain2 = Chain<T, N2>;
+  static constexpr int joints_at_compile_time = joint_sum(N1, N2);
+  /// Stacked configuration [q1; q2].
+  using Configuration = Eigen::Matrix<T, joints_at_compile_time, 1>;
+
+  DualArm(Chain1 arm1, Chain2 arm2) : arm1_(std::move(arm1)), arm2_(std::move(arm2)) {}
+
+  [[nodiscard]] const Chain1& arm1() const noexcept { return arm1_; }
+  [[nodiscard]] const Chain2& arm2() const noexcept { return arm2_; }
+  [[nodiscard]] int dof1() const noexcept { return arm1_.dof(); }
+  [[nodiscard]] int dof2() const noexcept { return arm2_.dof(); }
+  [[nodiscard]] int dof() const noexcept { return dof1() + dof2(); }
+
+  /// [q1; q2] from the two arms' configurations.
+  template <class D1, class D2>
+  [[nodiscard]] Configuration stack(const Eigen::MatrixBase<D1>& q1,
+                                    const Eigen::MatrixBase<D2>& q2) const {
+    if (q1.size() != dof1() || q2.size() != dof2())
+      throw std::invalid_argument("conga::cdts::DualArm::stack: expected " +
+                                  std::to_string(dof1()) + " + " + std::to_string(dof2()) +
+                                  " joint values, got " + std::to_string(q1.size()) + " + " +
+                                  std::to_string(q2.size()));
+    Configuration q(dof());
+    q.head(dof1()) = q1;
+    q.tail(dof2()) = q2;
+    return q;
+  }
+  /// Stacked position limits (for a solver's box constraints).
+  [[nodiscard]] Configuration lower_limits() const {
+    return stack(arm1_.lower_limits(), arm2_.lower_limits());
+  }
+  [[nodiscard]] Configuration upper_limits() const {
+    return stack(arm1_.upper_limits(), arm2_.upper_limits());
+  }
+
+ private:
+  Chain1 arm1_;
+  Chain2 arm2_;
+};
+
+/// Everything the CDTS computes at one configuration of a DualArm (see the file comment).
+template <class T, int N1, int N2>
+class DualArmWorkspace {
+ public:
+  using System = DualArm<T, N1, N2>;
+  static constexpr int joints_at_compile_time = System::joints_at_compile_time;
+  using Configuration = typename System::Configuration;
+  using MotorJacobianType = MotorJacobian<T, joints_at_compile_time>;
+  using TranslatorJacobianType = MultivectorJacobian<T, masks::translator, joints_at_compile_time>;
+  using PointPairJacobianType = MultivectorJacobian<T, masks::point_pair, joints_at_compile_time>;
+  using TwistJacobianType = Eigen::Matrix<T, 6, joints_at_compile_time>;
+
+  /// Keeps a copy of the system (chains are small), so the workspace is self-contained.
+  explicit DualArmWorkspace(System system) : system_(std::move(system)) {
+    const int n = system_.dof();
+    q_.resize(n);
+    arm1_.jacobian.resize(8, system_.dof1());
+    arm2_.jacobian.resize(8, system_.dof2());
+    J_mr_q_.resize(8, n);
+    for (auto& J : J_mk_q_) J.resize(8, n);
+    for (auto& J : J_ma_q_) J.resize(8, n);
+    for (auto& J : J_ta_q_) J.resize(4, n);
+    J_x1_q1_.resize(5, system_.dof1());
+    J_x2_q2_.resize(5, system_.dof2());
+    J_p_q_.resize(10, n);
+  }
+
+  [[nodiscard]] const System& system() const noexcept { return system_; }
+  [[nodiscard]] int dof() const noexcept { return system_.dof(); }
+
+  /// Sets q = [q1; q2] (size dof(), else std::invalid_argument). Nothing is computed here.
+  /// Non-finite entries are accepted and propagate into the results as NaN (no exception on the
+  /// solver's path); `Chain::validate` gives a named error instead.
+  template <class Derived>
+  void set_configuration(const Eigen::MatrixBase<Derived>& q) {
+    if (q.size() != dof())
+      throw std::invalid_argument("conga::cdts::DualArmWorkspace::set_configuration: expected " +
+                                  std::to_string(dof()) + " joint values, got " +
+                                  std::to_string(q.size()));
+    if (has_configuration_ && (q.derived().array() == q_.array()).all()) return;
+    q_ = q;
+    has_configuration_ = true;
+    valid_ = 0;
+  }
+  template <class D1, class D2>
+  void set_configuration(const Eigen::MatrixBase<D1>& q1, const Eigen::MatrixBase<D2>& q2) {
+    set_configuration(system_.stack(q1, q2));
+  }
+  [[nodiscard]] const Configuration& configuration() const noexcept { return q_; }
+  /// The two arms' parts of q (fixed-size blocks when the joint counts are).
+  [[nodiscard]] auto q1() const {
+    if constexpr (N1 != Eigen::Dynamic && N2 != Eigen::Dynamic) {
+      return q_.template head<N1>();
+    } else {
+      return q_.head(system_.dof1());
+    }
+  }
+  [[nodiscard]] auto q2() const {
+    if constexpr (N1 != Eigen::Dynamic && N2 != Eigen::Dynamic) {
+      return q_.template tail<N2>();
+    } else {
+      return q_.tail(system_.dof2());
+    }
+  }
+
+  // ---- the two arms (FK, eq. 4–5) ---------------------------------------------------------
+  /// End-effector motor (world frame) and, after any Jacobian request, its 8 × N_k Jacobian.
+  /// `arm1()`/`arm2()` always include the Jacobian.
+  const Motor<T>& motor1() { return arm_value<1>().motor; }
+  const Motor<T>& motor2() { return arm_value<2>().motor; }
+  const ArmKinematics<T, N1>& arm1() { return arm_with_jacobian<1>(); }
+  const ArmKinematics<T, N2>& arm2() { return arm_with_jacobian<2>(); }
+
+  // ---- relative motor (eq. 6–7) -----------------------------------------------------------
+  const Motor<T>& relative_motor() {
+    if (!has(cached_relative_value)) {
+      M_r_ = cdts::relative_motor(motor1(), motor2());
+      mark(cached_relative_value);
+    }
+    return M_r_;
+  }
+  const MotorJacobianType& relative_motor_jacobian() {
+    if (!has(cached_relative_jacobian)) {
+      const auto& a1 = arm1();
+      const auto& a2 = arm2();
+      M_r_ = cdts::relative_motor(a1, a2, &J_mr_q_);
+      mark(cached_relative_value | cached_relative_jacobian);
+    }
+    return J_mr_q_;
+  }
+
+  // ---- absolute motor (eq. 8–10) and translator (eq. 25) -----------------------------------
+  const Motor<T>& absolute_motor(Chart chart = Chart::decoupled) {
+    const int c = index(chart);
+    if (!has(cached_absolute_value[c])) {
+      M_a_[c] = motor2() * half_motor(relative_motor(), chart);
+      mark(cached_absolute_value[c]);
+    }
+    return M_a_[c];
+  }
+  const MotorJacobianType& absolute_motor_jacobian(Chart chart = Chart::decoupled) {
+    const int c = index(chart);
+    if (!has(cached_absolute_jacobian[c])) {
+      const auto& J_mr = relative_motor_jacobian();
+      M_a_[c] = cdts::absolute_motor(M_r_, J_mr, arm2(), chart, &J_ma_q_[c]);
+      mark(cached_absolute_value[c] | cached_absolute_jacobian[c]);
+    }
+    return J_ma_q_[c];
+  }
+  /// T_a: the translation part of M_a (for Chart::decoupled, to the end effectors' midpoint).
+  const Translator<T>& absolute_translator(Chart chart = Chart::decoupled) {
+    const int c = index(chart);
+    if (!has(cached_translator_value[c])) {
+      T_a_[c] = translator_part(absolute_motor(chart));
+      mark(cached_translator_value[c]);
+    }
+    return T_a_[c];
+  }
+  /// ∂T_a/∂q, 4 × N rows {1, e1∞, e2∞, e3∞} (first row zero).
+  const TranslatorJacobianType& absolute_translator_jacobian(Chart chart = Chart::decoupled) {
+    const int c = index(chart);
+    if (!has(cached_translator_jacobian[c])) {
+      const auto& J_ma = absolute_motor_jacobian(chart);
+      T_a_[c] = translator_part(M_a_[c], J_ma, &J_ta_q_[c]);
+      mark(cached_translator_value[c] | cached_translator_jacobian[c]);
+    }
+    return J_ta_q_[c];
+  }
+
+  // ---- any of the four motors by name ------------------------------------------------------
+  /// M1, M2, M_r or M_a(chart).
+  const Motor<T>& motor(Motion motion, Chart chart = Chart::decoupled) {
+    switch (motion) {
+      case Motion::arm1:
+        return motor1();
+      case Motion::arm2:
+        return motor2();
+      case Motion::relative:
+        return relative_motor();
+      case Motion::absolute:
+        break;
+    }
+    return absolute_motor(chart);
+  }
+  /// Its Jacobian with respect to all of q (8 × N; an arm's motor has zero columns for the other
+  /// arm's joints).
+  const MotorJacobianType& motor_jacobian(Motion motion, Chart chart = Chart::decoupled) {
+    switch (motion) {
+      case Motion::arm1:
+        return padded_arm_jacobian<1>();
+      case Motion::arm2:
+        return padded_arm_jacobian<2>();
+      case Motion::relative:
+        return relative_motor_jacobian();
+      case Motion::absolute:
+        break;
+    }
+    return absolute_motor_jacobian(chart);
+  }
+
+  // ---- geometric (twist) Jacobians, 6 × N, rows [linear; angular] -------------------------
+  /// Of M_r: frame 1's motion relative to frame 2; `world_aligned` = in frame 2's axes, `body` =
+  /// in frame 1's axes. Computed on each call from the cached analytic Jacobian.
+  TwistJacobianType relative_twist_jacobian(JacobianFrame frame = JacobianFrame::world_aligned) {
+    const auto& J = relative_motor_jacobian();
+    return geometric_from_motor_jacobian(M_r_, J, frame);
+  }
+  /// Of M_a: the absolute frame's motion; `world_aligned` = in world axes, `body` = in the
+  /// absolute frame's axes.
+  TwistJacobianType absolute_twist_jacobian(Chart chart = Chart::decoupled,
+                                            JacobianFrame frame = JacobianFrame::world_aligned) {
+    const auto& J = absolute_motor_jacobian(chart);
+    return geometric_from_motor_jacobian(M_a_[index(chart)], J, frame);
+  }
+
+  // ---- end-effector points and the cooperative pointpair (eq. 11–14) ----------------------
+  /// X_k = M_k e0 M̃_k.
+  const Point<T>& point1() { return point_value<1>(); }
+  const Point<T>& point2() { return point_value<2>(); }
+  /// ∂X_k/∂q_k, 5 × N_k (own arm's joints only).
+  const MultivectorJacobian<T, masks::point, N1>& point1_jacobian() {
+    point_with_jacobian<1>();
+    return J_x1_q1_;
+  }
+  const MultivectorJacobian<T, masks::point, N2>& point2_jacobian() {
+    point_with_jacobian<2>();
+    return J_x2_q2_;
+  }
+  /// P = X1 ∧ X2.
+  const PointPair<T>& cooperative_pointpair() {
+    if (!has(cached_pointpair_value)) {
+      P_ = point1() ^ point2();
+      mark(cached_pointpair_value);
+    }
+    return P_;
+  }
+  /// ∂P/∂q, 10 × N, columns [q1 | q2].
+  const PointPairJacobianType& cooperative_pointpair_jacobian() {
+    if (!has(cached_pointpair_jacobian)) {
+      const auto& J1 = point1_jacobian();
+      const auto& J2 = point2_jacobian();
+      P_ = cdts::cooperative_pointpair(X1_, J1, X2_, J2, &J_p_q_);
+      mark(cached_pointpair_value | cached_pointpair_jacobian);
+    }
+    return J_p_q_;
+  }
+
+  /// Computes every quantity above with its Jacobian (both charts only if asked): the "full
+  /// evaluation" of the benchmarks.
+  void evaluate_all(bool both_charts = false) {
+    (void)cooperative_pointpair_jacobian();
+    (void)absolute_translator_jacobian(Chart::decoupled);
+    if (both_charts) (void)absolute_translator_jacobian(Chart::screw);
+  }
+
+ private:
+  // One bit per cached quantity.
+  enum : unsigned {
+    cached_arm1_value = 1u << 0,
+    cached_arm1_jacobian = 1u << 1,
+    cached_arm2_value = 1u << 2,
+    cached_arm2_jacobian = 1u << 3,
+    cached_relative_value = 1u << 4,
+    cached_relative_jacobian = 1u << 5,
+    cached_point1_value = 1u << 6,
+    cached_point1_jacobian = 1u << 7,
+    cached_point2_value = 1u << 8,
+    cached_point2_jacobian = 1u << 9,
+    cached_pointpair_value = 1u << 10,
+    cached_pointpair_jacobian = 1u << 11,
+    cached_arm1_padded = 1u << 20,
+    cached_arm2_padded = 1u << 21,
+  };
+  static constexpr unsigned cached_absolute_value[2] = {1u << 12, 1u << 13};
+  static constexpr unsigned cached_absolute_jacobian[2] = {1u << 14, 1u << 15};
+  static constexpr unsigned cached_translator_value[2] = {1u << 16, 1u << 17};
+  static constexpr unsigned cached_translator_jacobian[2] = {1u << 18, 1u << 19};
+
+  [[nodiscard]] bool has(unsigned bits) const noexcept { return (valid_ & bits) == bits; }
+  void mark(unsigned bits) noexcept { valid_ |= bits; }
+  static int index(Chart chart) noexcept { return chart == Chart::decoupled ? 0 : 1; }
+
+  void require_configuration() const {
+    if (!has_configuration_)
+      throw std::logic_error(
+          "conga::cdts::DualArmWorkspace: no configuration set (call set_configuration first)");
+  }
+
+  template <int K>
+  auto& arm_storage() {
+    if constexpr (K == 1)
+      return arm1_;
+    else
+      return arm2_;
+  }
+  template <int K>
+  const auto& arm_value() {
+    constexpr unsigned value_bit = K == 1 ? cached_arm1_value : cached_arm2_value;
+    if (!has(value_bit)) {
+      require_configuration();
+      if constexpr (K == 1) {
+        arm1_.motor = system_.arm1().end_effector(q1());
+      } else {
+        arm2_.motor = system_.arm2().end_effector(q2());
+      }
+      mark(value_bit);
+    }
+    return arm_storage<K>();
+  }
+  template <int K>
+  const auto& arm_with_jacobian() {
+    constexpr unsigned value_bit = K == 1 ? cached_arm1_value : cached_arm2_value;
+    constexpr unsigned jacobian_bit = K == 1 ? cached_arm1_jacobian : cached_arm2_jacobian;
+    if (!has(jacobian_bit)) {
+      require_configuration();
+      auto& arm = arm_storage<K>();
+      const Motor<T> before = arm.motor;
+      if constexpr (K == 1) {
+        arm.motor = system_.arm1().end_effector(q1(), &arm.jacobian);
+      } else {
+        arm.motor = system_.arm2().end_effector(q2(), &arm.jacobian);
+      }
+      // The Jacobian pass must agree with any value computed before from the motor-only pass;
+      // if it does not (bitwise), drop every derived value so that all results stay consistent.
+      if (has(value_bit) && before.c != arm.motor.c)
+        valid_ &=
+            (cached_arm1_value | cached_arm1_jacobian | cached_arm2_value | cached_arm2_jacobian);
+      mark(value_bit | jacobian_bit);
+    }
+    return arm_storage<K>();
+  }
+  template <int K>
+  const MotorJacobianType& padded_arm_jacobian() {
+    constexpr unsigned bit = K == 1 ? cached_arm1_padded : cached_arm2_padded;
+    MotorJacobianType& J = J_mk_q_[K - 1];
+    if (!has(bit)) {
+      const auto& arm = arm_with_jacobian<K>();
+      J.setZero();
+      if constexpr (K == 1) {
+        J.leftCols(system_.dof1()) = arm.jacobian;
+      } else {
+        J.rightCols(system_.dof2()) = arm.jacobian;
+      }
+      mark(bit);
+    }
+    return J;
+  }
+  template <int K>
+  const Point<T>& point_value() {
+    constexpr unsigned bit = K == 1 ? cached_point1_value : cached_point2_value;
+    Point<T>& X = K == 1 ? X1_ : X2_;
+    if (!has(bit)) {
+      X = end_effector_point(arm_value<K>().motor);
+      mark(bit);
+    }
+    return X;
+  }
+  template <int K>
+  void point_with_jacobian() {
+    constexpr unsigned bits = K == 1 ? (cached_point1_value | cached_point1_jacobian)
+                                     : (cached_point2_value | cached_point2_jacobian);
+    if (has(bits)) return;
+    if constexpr (K == 1) {
+      X1_ = end_effector_point(arm1(), &J_x1_q1_);
+    } else {
+      X2_ = end_effector_point(arm2(), &J_x2_q2_);
+    }
+    mark(bits);
+  }
+
+  System system_;
+  Configuration q_;
+  bool has_configuration_ = false;
+  unsigned valid_ = 0;
+
+  ArmKinematics<T, N1> arm1_;
+  ArmKinematics<T, N2> arm2_;
+  MotorJacobianType J_mk_q_[2];  // arm k's Jacobian padded to all of q
+  Motor<T> M_r_;
+  MotorJacobianType J_mr_q_;
+  Motor<T> M_a_[2];
+  MotorJacobianType J_ma_q_[2];
+  Translator<T> T_a_[2];
+  TranslatorJacobianType J_ta_q_[2];
+  Point<T> X1_, X2_;
+  MultivectorJacobian<T, masks::point, N1> J_x1_q1_;
+  MultivectorJacobian<T, masks::point, N2> J_x2_q2_;
+  PointPair<T> P_;
+  PointPairJacobianType J_p_q_;
+};
+
+}  // namespace conga::cdts

@@ -1,0 +1,142 @@
+#pragma once
+/// Derivatives of products, column by column, with the algebra's typed products.
+///
+/// A Jacobian of a multivector-valued function X(q) is a matrix whose column j holds the
+/// coefficients of ∂X/∂q_j. Every product rule of the CDTS is linear in such a column, so each
+/// helper here reads a column as the typed multivector it is, forms one typed product (whose
+/// result blades and unrolled table the algebra fixes at compile time) and writes the result into
+/// the output column:
+///
+///   ∂(A B)      = (∂A) B + A (∂B)                        left_/right_product_columns
+///   ∂(M X M̃)    = (∂M) X M̃ + M X (∂M)~ = 2⟨(∂M)(X M̃)⟩_g  sandwich_jacobian  (X of grade g fixed)
+///   ∂(A ∧ B)    = (∂A) ∧ B + A ∧ (∂B)                    outer_left_/outer_right_columns
+///   ∂(X_d × P)  = X_d × ∂P                               commutator_columns  (paper eq. 20)
+///
+/// The sandwich identity: with A = (∂M) X M̃, the second term M X (∂M)~ is the reverse of A
+/// when X̃ = s X (s = ±1 for a homogeneous grade g), and the grade-g part of Ã is s⟨A⟩_g, so the
+/// two terms add up to 2⟨A⟩_g; the sandwich keeps only grade g, one product per column instead
+/// of two. Output matrices are written in place (lvalue matrices, or block expressions such as
+/// `J.leftCols<7>()` passed as temporaries) and must already have the right size.
+#include <Eigen/Core>
+#include <type_traits>
+
+#include "conga/algebra/operations.hpp"
+#include "conga/algebra/versor.hpp"
+#include "conga/cdts/types.hpp"
+
+namespace conga::cdts {
+
+/// Blades of a product of typed operands (what the algebra deduces at compile time).
+template <ProductKind Kind, Mask A, Mask B>
+inline constexpr Mask product_mask_v = detail::product_mask(Kind, A, B);
+
+/// Blades of the sandwich V X Ṽ with the concrete type `apply` returns.
+template <Mask V, Mask X>
+inline constexpr Mask sandwich_mask_v = detail::sandwich_mask(V, X);
+
+namespace jacobian_detail {
+
+template <class T, Mask M, class Derived>
+[[nodiscard]] inline Multivector<T, M> read_column(const Eigen::MatrixBase<Derived>& J,
+                                                   Eigen::Index j) {
+  static_assert(
+      Derived::RowsAtCompileTime == Eigen::Dynamic || Derived::RowsAtCompileTime == mask_size(M),
+      "the Jacobian's row count is not the number of blades of its multivector type");
+  Multivector<T, M> x;
+  for (int i = 0; i < mask_size(M); ++i) x.c[static_cast<std::size_t>(i)] = J(i, j);
+  return x;
+}
+
+/// Writes x into column j of J (a matrix or a block expression such as `J.leftCols(7)`).
+template <class T, Mask M, class Out>
+inline void write_column(Out&& J, Eigen::Index j, const Multivector<T, M>& x) {
+  using Derived = std::remove_cvref_t<Out>;
+  static_assert(
+      Derived::RowsAtCompileTime == Eigen::Dynamic || Derived::RowsAtCompileTime == mask_size(M),
+      "the output Jacobian's row count is not the number of blades of the result");
+  for (int i = 0; i < mask_size(M); ++i) J(i, j) = x.c[static_cast<std::size_t>(i)];
+}
+
+template <class X>
+inline constexpr bool is_homogeneous_v = [] {
+  int grades = 0;
+  for (int g = 0; g <= 5; ++g)
+    if (X::mask & grade_mask(g)) ++grades;
+  return grades == 1;
+}();
+
+}  // namespace jacobian_detail
+
+/// For each column j: out_j = f(in_j), with in_j read as a Multivector<T, In>. f must be linear
+/// and return a concrete multivector (use eval() or a typed result).
+template <class T, Mask In, class F, class DIn, class DOut>
+inline void map_columns(const Eigen::MatrixBase<DIn>& in, DOut&& out, F&& f) {
+  eigen_assert(in.cols() == out.cols());
+  for (Eigen::Index j = 0; j < in.cols(); ++j) {
+    const auto x = jacobian_detail::read_column<T, In>(in, j);
+    jacobian_detail::write_column(out, j, f(x));
+  }
+}
+
+/// out_j = a · in_j (geometric product from the left): ∂(A B) for constant A.
+template <Mask In, class A, class DIn, class DOut>
+inline void left_product_columns(const A& a, const Eigen::MatrixBase<DIn>& in, DOut&& out) {
+  using T = typename A::scalar_type;
+  const auto av = eval(a);
+  map_columns<T, In>(in, out, [&](const Multivector<T, In>& x) { return eval(av * x); });
+}
+
+/// out_j = in_j · b (geometric product from the right): ∂(A B) for constant B.
+template <Mask In, class B, class DIn, class DOut>
+inline void right_product_columns(const Eigen::MatrixBase<DIn>& in, const B& b, DOut&& out) {
+  using T = typename B::scalar_type;
+  const auto bv = eval(b);
+  map_columns<T, In>(in, out, [&](const Multivector<T, In>& x) { return eval(x * bv); });
+}
+
+/// out_j = in_j ∧ b: ∂(A ∧ B) with respect to parameters that only A depends on.
+template <Mask In, class B, class DIn, class DOut>
+inline void outer_left_columns(const Eigen::MatrixBase<DIn>& in, const B& b, DOut&& out) {
+  using T = typename B::scalar_type;
+  const auto bv = eval(b);
+  map_columns<T, In>(in, out, [&](const Multivector<T, In>& x) { return eval(x ^ bv); });
+}
+
+/// out_j = a ∧ in_j: ∂(A ∧ B) with respect to parameters that only B depends on.
+template <Mask In, class A, class DIn, class DOut>
+inline void outer_right_columns(const A& a, const Eigen::MatrixBase<DIn>& in, DOut&& out) {
+  using T = typename A::scalar_type;
+  const auto av = eval(a);
+  map_columns<T, In>(in, out, [&](const Multivector<T, In>& x) { return eval(av ^ x); });
+}
+
+/// out_j = a × in_j (commutator ½(a x − x a)): ∂(X_d × P) for constant X_d, paper eq. 20.
+template <Mask In, class A, class DIn, class DOut>
+inline void commutator_columns(const A& a, const Eigen::MatrixBase<DIn>& in, DOut&& out) {
+  using T = typename A::scalar_type;
+  const auto av = eval(a);
+  map_columns<T, In>(in, out, [&](const Multivector<T, In>& x) { return eval(commutator(av, x)); });
+}
+
+/// Jacobian of the sandwich Y(q) = M(q) X M̃(q) of a constant primitive X of a single grade,
+/// given J_m_q = ∂M/∂q (8×N): column j is 2⟨(∂M/∂q_j) X M̃⟩ on the blades of `apply(M, X)`.
+/// Returns Y = apply(M, X) itself (bit-identical to the value-only call).
+template <class T, Mask MX, class DJ, class DOut>
+inline Multivector<T, sandwich_mask_v<masks::motor, MX>> sandwich_jacobian(
+    const Motor<T>& M,
+    const Eigen::MatrixBase<DJ>& J_m_q,
+    const Multivector<T, MX>& X,
+    DOut&& J_y_q) {
+  static_assert(jacobian_detail::is_homogeneous_v<Multivector<T, MX>>,
+                "sandwich_jacobian needs a primitive of a single grade");
+  constexpr Mask out = sandwich_mask_v<masks::motor, MX>;
+  const auto X_Mrev = eval(X * reverse(M));
+  map_columns<T, masks::motor>(J_m_q, J_y_q, [&](const Motor<T>& dM) {
+    Multivector<T, out> y = project<out>(dM * X_Mrev);
+    for (auto& c : y.c) c = T(2) * c;
+    return y;
+  });
+  return apply(M, X);
+}
+
+}  // namespace conga::cdts

@@ -1,0 +1,191 @@
+// The DualArm workspace on two Pandas: every Jacobian it serves against central finite
+// differences at ≥ 200 random configurations within the joint limits, on the standard rig, with
+// tilted and rotated bases, on a 7 + 6 system, at hard relative rotations (0, 1e-6, π − 1e-3) and
+// at nearly coincident end effectors; caching consistency; no NaN/Inf.
+#include "conga/cdts/dual_arm.hpp"
+
+#include <gtest/gtest.h>
+
+#include "panda_rig.hpp"
+
+namespace conga {
+namespace {
+
+using cdts::Chart;
+
+template <class System>
+void expect_all_jacobians_match(const System& system,
+                                const typename System::Configuration& q,
+                                const std::string& what) {
+  using Workspace = cdts::DualArmWorkspace<double, System::Chain1::joints_at_compile_time,
+                                           System::Chain2::joints_at_compile_time>;
+  Workspace ws(system);
+  ws.set_configuration(q);
+  Workspace probe(system);
+  const auto numeric = [&](auto quantity) {
+    const auto f = [&](const Eigen::VectorXd& x) {
+      probe.set_configuration(x);
+      return test::coefficients(quantity(probe));
+    };
+    return test::central_difference(f, q);
+  };
+  const double tol = 1e-7;
+  EXPECT_TRUE(test::jacobian_near(ws.relative_motor_jacobian(),
+                                  numeric([](Workspace& w) { return w.relative_motor(); }), tol,
+                                  what + " J_mr_q"));
+  for (const Chart chart : {Chart::decoupled, Chart::screw}) {
+    const std::string c = chart == Chart::decoupled ? " decoupled" : " screw";
+    EXPECT_TRUE(test::jacobian_near(ws.absolute_motor_jacobian(chart),
+                                    numeric([&](Workspace& w) { return w.absolute_motor(chart); }),
+                                    tol, what + c + " J_ma_q"));
+    EXPECT_TRUE(
+        test::jacobian_near(ws.absolute_translator_jacobian(chart),
+                            numeric([&](Workspace& w) { return w.absolute_translator(chart); }),
+                            tol, what + c + " J_ta_q"));
+  }
+  EXPECT_TRUE(test::jacobian_near(ws.cooperative_pointpair_jacobian(),
+                                  numeric([](Workspace& w) { return w.cooperative_pointpair(); }),
+                                  tol, what + " J_p_q"));
+  for (const cdts::Motion m : {cdts::Motion::arm1, cdts::Motion::arm2}) {
+    EXPECT_TRUE(test::jacobian_near(ws.motor_jacobian(m),
+                                    numeric([&](Workspace& w) { return w.motor(m); }), tol,
+                                    what + " padded arm Jacobian"));
+  }
+  // Twist Jacobians: compare with finite differences of the pose.
+  const auto twist = [&](auto pose, JacobianFrame frame) {
+    Eigen::MatrixXd J(6, q.size());
+    const double h = 1e-6;
+    probe.set_configuration(q);
+    const Eigen::Isometry3d X0 = to_isometry(pose(probe));
+    for (Eigen::Index j = 0; j < q.size(); ++j) {
+      Eigen::VectorXd qp = q, qm = q;
+      qp[j] += h;
+      qm[j] -= h;
+      probe.set_configuration(qp);
+      const Eigen::Isometry3d Xp = to_isometry(pose(probe));
+      probe.set_configuration(qm);
+      const Eigen::Isometry3d Xm = to_isometry(pose(probe));
+      const Eigen::Vector3d dt = (Xp.translation() - Xm.translation()) / (2 * h);
+      const Eigen::Matrix3d dR = (Xp.linear() - Xm.linear()) / (2 * h);
+      const Eigen::Matrix3d Rt = X0.linear().transpose();
+      const Eigen::Matrix3d W = frame == JacobianFrame::world_aligned ? Eigen::Matrix3d(dR * Rt)
+                                                                      : Eigen::Matrix3d(Rt * dR);
+      const Eigen::Vector3d v =
+          frame == JacobianFrame::world_aligned ? dt : Eigen::Vector3d(Rt * dt);
+      J.col(j) << v, W(2, 1), W(0, 2), W(1, 0);
+    }
+    return J;
+  };
+  for (const JacobianFrame frame : {JacobianFrame::world_aligned, JacobianFrame::body}) {
+    const std::string f(to_string(frame));
+    EXPECT_TRUE(test::jacobian_near(ws.relative_twist_jacobian(frame),
+                                    twist([](Workspace& w) { return w.relative_motor(); }, frame),
+                                    1e-6, what + " relative twist " + f));
+    EXPECT_TRUE(test::jacobian_near(ws.absolute_twist_jacobian(Chart::decoupled, frame),
+                                    twist([](Workspace& w) { return w.absolute_motor(); }, frame),
+                                    1e-6, what + " absolute twist " + f));
+  }
+}
+
+TEST(DualArmWorkspace, AllJacobiansMatchFiniteDifferencesOnTheRig) {
+  std::mt19937 rng(51);
+  const auto system = test::panda_system();
+  for (int trial = 0; trial < 200; ++trial)
+    expect_all_jacobians_match(system, test::random_configuration(rng, system),
+                               "rig #" + std::to_string(trial));
+}
+
+TEST(DualArmWorkspace, TiltedAndRotatedBases) {
+  std::mt19937 rng(52);
+  for (int trial = 0; trial < 50; ++trial) {
+    const auto system = test::tilted_panda_system(rng);
+    expect_all_jacobians_match(system, test::random_configuration(rng, system),
+                               "tilted #" + std::to_string(trial));
+  }
+}
+
+TEST(DualArmWorkspace, SevenPlusSixJoints) {
+  std::mt19937 rng(53);
+  const auto system = test::panda_7_6_system();
+  for (int trial = 0; trial < 50; ++trial)
+    expect_all_jacobians_match(system, test::random_configuration(rng, system),
+                               "7+6 #" + std::to_string(trial));
+}
+
+TEST(DualArmWorkspace, HardRelativeRotations) {
+  std::mt19937 rng(54);
+  const auto rig = test::panda_system();
+  for (const double angle : {0.0, 1e-12, 1e-6, 1e-3, 2.3, test::pi - 1e-2, test::pi - 1e-3}) {
+    for (int trial = 0; trial < 6; ++trial) {
+      const auto q = test::random_configuration(rng, rig);
+      const auto system =
+          test::with_relative_motor(rig, q, test::relative_motor_with_angle(rng, angle));
+      expect_all_jacobians_match(system, q, "angle " + std::to_string(angle));
+      cdts::DualArmWorkspace<double, 7, 7> ws(system);
+      ws.set_configuration(q);
+      // The relative motor is the prescribed one, up to its sign.
+      const Rotor<double> R = rotor_part(ws.relative_motor());
+      const double angle_measured = 2 * std::acos(std::min(1.0, std::abs(R[0])));
+      EXPECT_NEAR(angle_measured, angle, 1e-6);
+    }
+  }
+}
+
+TEST(DualArmWorkspace, NearlyCoincidentEndEffectors) {
+  std::mt19937 rng(55);
+  const auto rig = test::panda_system();
+  for (const double gap : {1e-4, 1e-7, 0.0}) {
+    for (int trial = 0; trial < 6; ++trial) {
+      const auto q = test::random_configuration(rng, rig);
+      const Motor<double> M_r =
+          motor(rotor(1.0, 2.0, 3.0, 2.0), std::array<double, 3>{gap, 0.0, 0.0});
+      const auto system = test::with_relative_motor(rig, q, M_r);
+      expect_all_jacobians_match(system, q, "gap " + std::to_string(gap));
+    }
+  }
+}
+
+TEST(DualArmWorkspace, ValueOnlyAndJacobianPathsAgreeAndCachesAreConsistent) {
+  std::mt19937 rng(56);
+  const auto system = test::panda_system();
+  cdts::DualArmWorkspace<double, 7, 7> lazy(system), eager(system);
+  for (int trial = 0; trial < 20; ++trial) {
+    const auto q = test::random_configuration(rng, system);
+    lazy.set_configuration(q);
+    eager.set_configuration(q);
+    // Values first, Jacobians later on one workspace; Jacobians first on the other.
+    const Motor<double> M_a = lazy.absolute_motor();
+    const PointPair<double> P = lazy.cooperative_pointpair();
+    eager.evaluate_all(true);
+    (void)lazy.absolute_motor_jacobian();
+    (void)lazy.cooperative_pointpair_jacobian();
+    for (int k = 0; k < 8; ++k) EXPECT_EQ(M_a[k], eager.absolute_motor()[k]);
+    for (int k = 0; k < 10; ++k) EXPECT_EQ(P[k], eager.cooperative_pointpair()[k]);
+    EXPECT_EQ((lazy.absolute_motor_jacobian() - eager.absolute_motor_jacobian()).norm(), 0.0);
+    // The same q again keeps the caches (the references stay the same objects and values).
+    const double* before = lazy.cooperative_pointpair_jacobian().data();
+    lazy.set_configuration(Eigen::Matrix<double, 14, 1>(q));
+    EXPECT_EQ(lazy.cooperative_pointpair_jacobian().data(), before);
+    // The absolute position is the midpoint of the two end effectors (decoupled chart).
+    const Eigen::Vector3d mid =
+        0.5 * (translation_vector(eager.motor1()) + translation_vector(eager.motor2()));
+    EXPECT_LT((translation_vector(eager.absolute_motor()) - mid).norm(), 1e-12);
+  }
+}
+
+TEST(DualArmWorkspace, BadInputGivesClearErrorsOrDocumentedNaN) {
+  const auto system = test::panda_system();
+  cdts::DualArmWorkspace<double, 7, 7> ws(system);
+  EXPECT_THROW((void)ws.relative_motor(), std::logic_error);
+  EXPECT_THROW(ws.set_configuration(Eigen::VectorXd::Zero(13)), std::invalid_argument);
+  Eigen::Matrix<double, 14, 1> q = Eigen::Matrix<double, 14, 1>::Zero();
+  q[3] = std::numeric_limits<double>::quiet_NaN();
+  ws.set_configuration(q);
+  EXPECT_TRUE(std::isnan(ws.relative_motor()[0]));  // NaN propagates, nothing crashes
+  (void)ws.cooperative_pointpair_jacobian();
+  EXPECT_FALSE(ws.cooperative_pointpair_jacobian().leftCols<7>().allFinite());
+  EXPECT_TRUE(ws.point2_jacobian().allFinite());  // arm 2 is untouched by arm 1's NaN
+}
+
+}  // namespace
+}  // namespace conga

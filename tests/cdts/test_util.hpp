@@ -1,0 +1,145 @@
+#pragma once
+// Test helpers of the CDTS tests: random motors, small random serial chains with their own
+// (deliberately naive, O(N²)) analytic Jacobian, configurations with a chosen relative rotation,
+// and finite-difference wrappers. Nothing here uses the CDTS headers.
+#include <Eigen/Core>
+#include <array>
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include "common/jacobian_tester.hpp"
+#include "conga/algebra.hpp"
+#include "conga/algebra/eigen.hpp"
+#include "conga/cdts/types.hpp"
+
+namespace conga::test {
+
+inline constexpr double pi = 3.14159265358979323846;
+
+inline Motor<double> random_unit_motor(std::mt19937& rng, double max_translation = 1.0) {
+  std::normal_distribution<double> n(0.0, 1.0);
+  std::uniform_real_distribution<double> u(-max_translation, max_translation);
+  std::uniform_real_distribution<double> a(-pi, pi);
+  const Rotor<double> R = rotor(n(rng), n(rng), n(rng), a(rng));
+  return motor(R, u(rng), u(rng), u(rng));
+}
+
+/// A serial chain M(q) = base · Π_i origin_i exp(q_i B_i) · tool, revolute or prismatic joints,
+/// with a product-rule Jacobian (independent of conga's kinematics module).
+struct RandomChain {
+  Motor<double> base = identity_motor<double>();
+  Motor<double> tool = identity_motor<double>();
+  std::vector<Motor<double>> origins;
+  std::vector<MotorBivector<double>> generators;
+
+  static RandomChain make(std::mt19937& rng,
+                          int joints,
+                          bool with_prismatic = true,
+                          double link_length = 0.3) {
+    RandomChain c;
+    c.base = random_unit_motor(rng, 0.5);
+    c.tool = random_unit_motor(rng, 0.1);
+    std::normal_distribution<double> n(0.0, 1.0);
+    std::uniform_int_distribution<int> kind(0, 4);
+    for (int i = 0; i < joints; ++i) {
+      c.origins.push_back(random_unit_motor(rng, link_length));
+      Eigen::Vector3d axis(n(rng), n(rng), n(rng));
+      axis.normalize();
+      MotorBivector<double> B;
+      for (auto& b : B.c) b = 0.0;
+      const bool prismatic = with_prismatic && kind(rng) == 0;
+      for (int k = 0; k < 3; ++k) B[(prismatic ? 3 : 0) + k] = -0.5 * axis[k];
+      c.generators.push_back(B);
+    }
+    return c;
+  }
+
+  [[nodiscard]] int joints() const { return static_cast<int>(origins.size()); }
+
+  [[nodiscard]] Motor<double> joint_motion(int i, double q) const {
+    MotorBivector<double> B = generators[static_cast<std::size_t>(i)];
+    for (auto& b : B.c) b *= q;
+    const bool prismatic = B[0] == 0.0 && B[1] == 0.0 && B[2] == 0.0;
+    if (prismatic)
+      return Motor<double>(Translator<double>{{1.0, B[3], B[4], B[5]}} * identity_motor<double>());
+    const double angle = std::sqrt(B[0] * B[0] + B[1] * B[1] + B[2] * B[2]);
+    const double s = angle > 0 ? std::sin(angle) / angle : 1.0;
+    return Motor<double>{{std::cos(angle), s * B[0], s * B[1], s * B[2], 0, 0, 0, 0}};
+  }
+
+  template <int N>
+  [[nodiscard]] cdts::ArmKinematics<double, N> evaluate(
+      const Eigen::Matrix<double, N, 1>& q) const {
+    cdts::ArmKinematics<double, N> out;
+    const int n = joints();
+    out.jacobian.resize(8, n);
+    std::vector<Motor<double>> factors;
+    for (int i = 0; i < n; ++i)
+      factors.push_back(
+          Motor<double>(origins[static_cast<std::size_t>(i)] * joint_motion(i, q[i])));
+    Motor<double> M = base;
+    for (int i = 0; i < n; ++i) M = Motor<double>(M * factors[static_cast<std::size_t>(i)]);
+    out.motor = Motor<double>(M * tool);
+    for (int j = 0; j < n; ++j) {
+      Motor<double> D = base;
+      for (int i = 0; i < n; ++i) {
+        D = Motor<double>(D * factors[static_cast<std::size_t>(i)]);
+        if (i == j)
+          D = Motor<double>(
+              D * generators[static_cast<std::size_t>(i)]);  // d/dq (O e^{qB}) = O e^{qB} B
+      }
+      D = Motor<double>(D * tool);
+      for (int k = 0; k < 8; ++k) out.jacobian(k, j) = D[k];
+    }
+    return out;
+  }
+};
+
+template <int N>
+inline Eigen::Matrix<double, N, 1> random_configuration(std::mt19937& rng,
+                                                        int n,
+                                                        double range = pi) {
+  std::uniform_real_distribution<double> u(-range, range);
+  Eigen::Matrix<double, N, 1> q(n);
+  for (int i = 0; i < n; ++i) q[i] = u(rng);
+  return q;
+}
+
+template <class MV>
+inline Eigen::VectorXd coefficients(const MV& x) {
+  Eigen::VectorXd v(MV::size);
+  for (int i = 0; i < MV::size; ++i) v[i] = x.c[static_cast<std::size_t>(i)];
+  return v;
+}
+
+inline bool all_finite(const Eigen::MatrixXd& m) {
+  return m.allFinite();
+}
+
+}  // namespace conga::test
+
+namespace conga::test {
+
+/// A relative motor with rotation angle `angle` about a random axis and a random translation.
+inline Motor<double> relative_motor_with_angle(std::mt19937& rng, double angle) {
+  std::normal_distribution<double> n(0.0, 1.0);
+  std::uniform_real_distribution<double> u(-0.5, 0.5);
+  return motor(rotor(n(rng), n(rng), n(rng), angle), u(rng), u(rng), u(rng));
+}
+
+/// Changes c2's tool so that M̃2 M1 = M_r exactly at (q1, q2): M2 = M2_raw tool2, so
+/// tool2 = M̃2_raw M1 M̃_r. The same motion with the sign flipped (−M_r) when `flip_sign`.
+template <int N1, int N2>
+inline void prescribe_relative_motor(const RandomChain& c1,
+                                     const Eigen::Matrix<double, N1, 1>& q1,
+                                     RandomChain& c2,
+                                     const Eigen::Matrix<double, N2, 1>& q2,
+                                     const Motor<double>& M_r) {
+  c2.tool = identity_motor<double>();
+  const Motor<double> M1 = c1.evaluate<N1>(q1).motor;
+  const Motor<double> M2_raw = c2.evaluate<N2>(q2).motor;
+  c2.tool = normalized(Motor<double>(reverse(M2_raw) * M1 * reverse(M_r)));
+}
+
+}  // namespace conga::test
