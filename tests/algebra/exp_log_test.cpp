@@ -42,8 +42,8 @@ template MotorBivector<ceres::Jet<double, 3>> log(const Motor<ceres::Jet<double,
                                                   Jacobian<ceres::Jet<double, 3>, 6, 8>*);
 template Motor<ceres::Jet<double, 3>> exp_decoupled(const MotorBivector<ceres::Jet<double, 3>>&,
                                                     Jacobian<ceres::Jet<double, 3>, 8, 6>*);
-template MotorBivector<ceres::Jet<double, 3>> log_decoupled(
-    const Motor<ceres::Jet<double, 3>>&, Jacobian<ceres::Jet<double, 3>, 6, 8>*);
+template MotorBivector<ceres::Jet<double, 3>> log_decoupled(const Motor<ceres::Jet<double, 3>>&,
+                                                            Jacobian<ceres::Jet<double, 3>, 6, 8>*);
 template Motor<ceres::Jet<double, 3>> motor_power(const Motor<ceres::Jet<double, 3>>&,
                                                   const ceres::Jet<double, 3>&,
                                                   Jacobian<ceres::Jet<double, 3>, 8, 8>*);
@@ -88,13 +88,16 @@ double mixed_error(const Vec& a, const Vec& b) {
 }
 
 /// A bivector for rotation by `angle` about the unit direction of `axis`, with e∞ part t.
-MotorBivector<double> bivector(const Eigen::Vector3d& axis, double angle, const Eigen::Vector3d& t) {
+MotorBivector<double> bivector(const Eigen::Vector3d& axis,
+                               double angle,
+                               const Eigen::Vector3d& t) {
   const Eigen::Vector3d beta = -0.5 * angle * axis.normalized();
   return MotorBivector<double>({beta[0], beta[1], beta[2], t[0], t[1], t[2]});
 }
 
 // ---- an independent dual-quaternion implementation (Hamilton quaternions from Eigen) ---------
-// Motor <-> dual quaternion x = r + ε_dq d: motor = [r.w, −r.x, −r.y, −r.z, −d.x, −d.y, −d.z, −d.w].
+// Motor <-> dual quaternion x = r + ε_dq d: motor = [r.w, −r.x, −r.y, −r.z, −d.x, −d.y, −d.z,
+// −d.w].
 
 struct DualQuaternion {
   Eigen::Quaterniond r{1, 0, 0, 0};
@@ -112,7 +115,9 @@ DualQuaternion operator*(const DualQuaternion& a, const DualQuaternion& b) {
 DualQuaternion dq_add(const DualQuaternion& a, const DualQuaternion& b) {
   return {add(a.r, b.r), add(a.d, b.d)};
 }
-DualQuaternion dq_scale(const DualQuaternion& a, double s) { return {scale(a.r, s), scale(a.d, s)}; }
+DualQuaternion dq_scale(const DualQuaternion& a, double s) {
+  return {scale(a.r, s), scale(a.d, s)};
+}
 
 Motor<double> to_motor(const DualQuaternion& x) {
   return Motor<double>(
@@ -187,12 +192,8 @@ struct NamedMotor {
 /// Rotation angles of the singular list (rotation angle = 2 |β|).
 const std::vector<std::pair<std::string, double>>& singular_angles() {
   static const std::vector<std::pair<std::string, double>> angles = {
-      {"angle 0", 0.0},
-      {"angle 1e-12", 1e-12},
-      {"angle 1e-8", 1e-8},
-      {"angle 1e-5", 1e-5},
-      {"angle pi-1e-3", kPi - 1e-3},
-      {"angle pi-1e-6", kPi - 1e-6}};
+      {"angle 0", 0.0},     {"angle 1e-12", 1e-12},        {"angle 1e-8", 1e-8},
+      {"angle 1e-5", 1e-5}, {"angle pi-1e-3", kPi - 1e-3}, {"angle pi-1e-6", kPi - 1e-6}};
   return angles;
 }
 
@@ -222,14 +223,15 @@ std::vector<NamedMotor> singular_motors() {
     const Motor<double> M = to_motor(dq_from_rotation_translation(q, t));
     const double step = std::min(1e-6, 0.2 * std::abs(M[0]));
     out.push_back({name, M, step});
-    out.push_back({name + ", pure rotation", to_motor(dq_from_rotation_translation(q, {0, 0, 0})),
-                   step});
+    out.push_back(
+        {name + ", pure rotation", to_motor(dq_from_rotation_translation(q, {0, 0, 0})), step});
   }
   out.push_back({"identity", identity_motor<double>(), 1e-6});
   // Round-off on the scalar part: |a| slightly above or below 1, angle 0 or 2e-8.
   const double up = 1.0 + 2.0 * std::numeric_limits<double>::epsilon();
   const double down = 1.0 - std::numeric_limits<double>::epsilon();
-  out.push_back({"scalar 1+4e-16, no rotation", Motor<double>({up, 0, 0, 0, 0.2, -0.1, 0.4, 0}), 1e-6});
+  out.push_back(
+      {"scalar 1+4e-16, no rotation", Motor<double>({up, 0, 0, 0, 0.2, -0.1, 0.4, 0}), 1e-6});
   out.push_back(
       {"scalar 1-2e-16, no rotation", Motor<double>({down, 0, 0, 0, 0.2, -0.1, 0.4, 0}), 1e-6});
   for (double s : {up, down}) {
@@ -264,20 +266,27 @@ TEST(ExpLogSeries, CoefficientsMatchTheirFormulas) {
     }
   };
   auto sign = [](int k) { return k % 2 ? -1.0L : 1.0L; };
-  check(detail::kCosSeries, [&](int k) { return sign(k) / factorial(2 * k); }, "cos");
-  check(detail::kSincSeries, [&](int k) { return sign(k) / factorial(2 * k + 1); }, "sinc");
-  check(detail::kC2Series, [&](int j) { return -sign(j) * (2 * j + 2) / factorial(2 * j + 3); },
-        "c2");
-  check(detail::kC3Series,
-        [&](int j) { return sign(j) * (2 * j + 4) * (2 * j + 2) / factorial(2 * j + 5); }, "c3");
-  check(detail::kAtanSeries, [&](int k) { return sign(k) / (2 * k + 1); }, "atan");
-  check(detail::kLogGSeries,
-        [&](int j) { return sign(j) * std::pow(4.0L, j + 1) / factorial(2 * j + 3); }, "log g");
-  check(detail::kLogHSeries,
-        [&](int j) {
-          return sign(j) * (std::pow(16.0L, j + 2) - std::pow(4.0L, j + 3)) / factorial(2 * j + 5);
-        },
-        "log h");
+  check(
+      detail::kCosSeries, [&](int k) { return sign(k) / factorial(2 * k); }, "cos");
+  check(
+      detail::kSincSeries, [&](int k) { return sign(k) / factorial(2 * k + 1); }, "sinc");
+  check(
+      detail::kC2Series, [&](int j) { return -sign(j) * (2 * j + 2) / factorial(2 * j + 3); },
+      "c2");
+  check(
+      detail::kC3Series,
+      [&](int j) { return sign(j) * (2 * j + 4) * (2 * j + 2) / factorial(2 * j + 5); }, "c3");
+  check(
+      detail::kAtanSeries, [&](int k) { return sign(k) / (2 * k + 1); }, "atan");
+  check(
+      detail::kLogGSeries,
+      [&](int j) { return sign(j) * std::pow(4.0L, j + 1) / factorial(2 * j + 3); }, "log g");
+  check(
+      detail::kLogHSeries,
+      [&](int j) {
+        return sign(j) * (std::pow(16.0L, j + 2) - std::pow(4.0L, j + 3)) / factorial(2 * j + 5);
+      },
+      "log h");
 }
 
 /// The two neighbouring parameter values p, nextafter(p) around `p0` at which `branch` changes.
@@ -327,8 +336,8 @@ TEST(ExpLogSeries, ContinuousAcrossThresholds) {
       const std::array<double, 4> dual = {u(rng), u(rng), u(rng), u(rng)};
       auto make = [&](double theta) {
         const Eigen::Vector3d v = std::sin(theta) * n;
-        return Motor<double>({lambda * std::cos(theta), lambda * v[0], lambda * v[1],
-                              lambda * v[2], dual[0], dual[1], dual[2], dual[3]});
+        return Motor<double>({lambda * std::cos(theta), lambda * v[0], lambda * v[1], lambda * v[2],
+                              dual[0], dual[1], dual[2], dual[3]});
       };
       auto branch = [&](double theta) {
         const Motor<double> M = make(theta);
@@ -364,7 +373,8 @@ TEST(ExpLogSeries, ContinuousAcrossThresholds) {
 TEST(ExpLog, ScrewExpMatchesDualQuaternionPowerSeries) {
   std::mt19937 rng(1);
   std::vector<NamedBivector> cases = singular_bivectors();
-  for (int i = 0; i < 300; ++i) cases.push_back({"random " + std::to_string(i), random_bivector(rng, 8.0)});
+  for (int i = 0; i < 300; ++i)
+    cases.push_back({"random " + std::to_string(i), random_bivector(rng, 8.0)});
   double worst = 0;
   for (const auto& [name, B] : cases) {
     const Vec ours = to_vec(exp(B));
@@ -422,7 +432,8 @@ TEST(ExpLog, BothChartsAgreeWithoutRotation) {
 TEST(ExpLog, ExpOfLogIsTheMotorUpToSign) {
   std::mt19937 rng(4);
   std::vector<NamedMotor> cases = singular_motors();
-  for (int i = 0; i < 300; ++i) cases.push_back({"random " + std::to_string(i), random_unit_motor(rng), 0});
+  for (int i = 0; i < 300; ++i)
+    cases.push_back({"random " + std::to_string(i), random_unit_motor(rng), 0});
   // Unit: m0 m7 = m1 m4 + m2 m5 + m3 m6, so with m0 = 0 the e∞ part is orthogonal to v.
   const Motor<double> rotation_by_pi({0.0, 0.6, 0.0, 0.8, 0.8, 0.5, -0.6, 0.3});
   cases.push_back({"angle pi exactly (scalar part 0)", rotation_by_pi, 0});
@@ -517,8 +528,11 @@ TEST(ExpLog, LogIsInvariantUnderScaleAndDualScale) {
 TEST(ExpLogJacobian, ExpMatchesFiniteDifferences) {
   std::mt19937 rng(8);
   std::vector<NamedBivector> cases = singular_bivectors();
-  for (int i = 0; i < 250; ++i) cases.push_back({"random " + std::to_string(i), random_bivector(rng, 8.0)});
-  const auto f_screw = [](const Vec& x) { return to_vec(exp(MotorBivector<double>(to_array<6>(x)))); };
+  for (int i = 0; i < 250; ++i)
+    cases.push_back({"random " + std::to_string(i), random_bivector(rng, 8.0)});
+  const auto f_screw = [](const Vec& x) {
+    return to_vec(exp(MotorBivector<double>(to_array<6>(x))));
+  };
   const auto f_decoupled = [](const Vec& x) {
     return to_vec(exp_decoupled(MotorBivector<double>(to_array<6>(x))));
   };
@@ -529,12 +543,13 @@ TEST(ExpLogJacobian, ExpMatchesFiniteDifferences) {
     const Mat numeric = conga::test::central_difference(f_screw, to_vec(B));
     worst = std::max(worst, conga::test::max_mixed_error(to_mat(J), numeric));
     EXPECT_TRUE(conga::test::jacobian_near(to_mat(J), numeric, 1e-8, "J_exp " + name));
-    EXPECT_TRUE(conga::test::jacobian_near(to_mat(jacobian_exp(B)), to_mat(J), 0.0, "jacobian_exp"));
+    EXPECT_TRUE(
+        conga::test::jacobian_near(to_mat(jacobian_exp(B)), to_mat(J), 0.0, "jacobian_exp"));
     (void)exp_decoupled(B, &J);
     const Mat numeric_decoupled = conga::test::central_difference(f_decoupled, to_vec(B));
     worst = std::max(worst, conga::test::max_mixed_error(to_mat(J), numeric_decoupled));
-    EXPECT_TRUE(conga::test::jacobian_near(to_mat(J), numeric_decoupled, 1e-8,
-                                           "J_exp_decoupled " + name));
+    EXPECT_TRUE(
+        conga::test::jacobian_near(to_mat(J), numeric_decoupled, 1e-8, "J_exp_decoupled " + name));
     EXPECT_TRUE(conga::test::jacobian_near(to_mat(jacobian_exp_decoupled(B)), to_mat(J), 0.0,
                                            "jacobian_exp_decoupled"));
   }
@@ -565,7 +580,8 @@ TEST(ExpLogJacobian, LogMatchesFiniteDifferences) {
     const Mat numeric = conga::test::central_difference(f_screw, to_vec(c.M), c.fd_step);
     worst = std::max(worst, conga::test::max_mixed_error(to_mat(J), numeric));
     EXPECT_TRUE(conga::test::jacobian_near(to_mat(J), numeric, 1e-7, "J_log " + c.name));
-    EXPECT_TRUE(conga::test::jacobian_near(to_mat(jacobian_log(c.M)), to_mat(J), 0.0, "jacobian_log"));
+    EXPECT_TRUE(
+        conga::test::jacobian_near(to_mat(jacobian_log(c.M)), to_mat(J), 0.0, "jacobian_log"));
     (void)log_decoupled(c.M, &J);
     const Mat numeric_decoupled =
         conga::test::central_difference(f_decoupled, to_vec(c.M), c.fd_step);
@@ -692,8 +708,9 @@ TEST(ExpLogPower, PowerZeroOneAndJacobian) {
         const Motor<double> X(to_array<8>(x));
         return to_vec(chart ? motor_power_decoupled(X, alpha) : motor_power(X, alpha));
       };
-      EXPECT_TRUE(conga::test::jacobian_near(to_mat(J), conga::test::central_difference(f, to_vec(M)),
-                                             1e-7, chart ? "decoupled power" : "screw power"));
+      EXPECT_TRUE(conga::test::jacobian_near(to_mat(J),
+                                             conga::test::central_difference(f, to_vec(M)), 1e-7,
+                                             chart ? "decoupled power" : "screw power"));
     }
   }
 }

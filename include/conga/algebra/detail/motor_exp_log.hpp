@@ -3,7 +3,8 @@
 ///
 /// This is the implementation behind `conga/algebra/exp_log.hpp`; it works on plain arrays so that
 /// it depends on nothing but `jacobian.hpp`. The derivation of every formula below, the series and
-/// their thresholds are in `docs/math/exp_log.md` (the paper's eq. 3 and the J_exp / J_log of eq. 10).
+/// their thresholds are in `docs/math/exp_log.md` (the paper's eq. 3, and J_exp and J_log of its
+/// eq. 10).
 ///
 /// Layouts (fixed by the project's conventions):
 /// - motor     m: {1, e23, e31, e12, e1∞, e2∞, e3∞, e123∞}   (std::array<T, 8>)
@@ -28,6 +29,7 @@ namespace conga::detail {
 
 // ---- Taylor series (coefficients are the exactly rounded doubles of the stated formulas) --------
 
+// clang-format off
 /// cos θ = Σ_k (−1)^k z^k / (2k)!, z = θ².
 inline constexpr std::array<double, 11> kCosSeries{
     1.0, -0.5, 0.041666666666666664, -0.001388888888888889, 2.48015873015873e-05,
@@ -49,17 +51,21 @@ inline constexpr std::array<double, 10> kC3Series{
     -2.0041686708353374e-06, 1.9270852604185938e-08, -1.284723506945729e-10,
     6.297664249733966e-13, -2.367542951027807e-15, 7.046258782820854e-18,
     -1.701994875077501e-20};
+// clang-format on
 /// The rotor-exponential series are used for θ² < 1 (closed forms above: there they lose at most
 /// ~2 ulp to cancellation; the series are truncated below 2⁻⁵⁶ of their value).
 inline constexpr double kRotorExpSeriesLimit = 1.0;
 
+// clang-format off
 /// atan(√u)/√u = Σ_k (−1)^k u^k / (2k+1), u = n²/s² (quaternion log, tiny rotations).
 inline constexpr std::array<double, 5> kAtanSeries{1.0, -0.3333333333333333, 0.2,
                                                    -0.14285714285714285, 0.1111111111111111};
+// clang-format on
 /// Used for u < 1e-4, i.e. when the vector part n is below 1 % of the scalar part s. Above it the
 /// closed form atan2(n, s)/n is exact to an ulp; the series only keeps sqrt away from n = 0.
 inline constexpr double kAtanSeriesLimit = 1e-4;
 
+// clang-format off
 /// P(θ)/θ³ with P(θ) = θ − sin θ cos θ: Σ_j (−1)^j 4^(j+1) z^j / (2j+3)!.
 inline constexpr std::array<double, 11> kLogGSeries{
     0.6666666666666666, -0.13333333333333333, 0.012698412698412698, -0.0007054673721340388,
@@ -73,6 +79,7 @@ inline constexpr std::array<double, 13> kLogHSeries{
     -0.00020522687189353857, 1.2074379954865483e-05, -5.649091326247179e-07,
     2.1520594194108043e-08, -6.80495043960689e-10, 1.8146547485043667e-11,
     -4.1359659783247845e-13, 8.149687021117011e-15};
+// clang-format on
 /// The log's derivative terms g, h use their series for θ² < ½ (closed forms above, where
 /// the cancellation in P and Q costs at most a few ulp).
 inline constexpr double kLogDerivativeSeriesLimit = 0.5;
@@ -125,7 +132,7 @@ template <class T>
   return r;
 }
 
-// ---- the quaternion logarithm L(s, v) = f v, f = atan2(|v|, s)/|v|, and its derivatives ----------
+// ---- the quaternion logarithm L(s, v) = f v, f = atan2(|v|, s)/|v|, and its derivatives ----
 
 /// For a quaternion with scalar part s ≥ 0 (the chosen hemisphere), vector norm² n2 and norm² r2:
 /// f = θ/n, g = (∂f/∂n)/n and h = (∂g/∂n)/n, θ = atan2(n, s). (∂f/∂s = −1/r², ∂g/∂s = 2/r⁴ need
@@ -291,8 +298,7 @@ template <class T>
         J(i, 1 + j) = rotor_ij;
         J(i, 4 + j) = T(0);
         J(3 + i, 1 + j) = m7 * (delta * inv_r2 - T(2) * v[i] * v[j] * inv_r4) +
-                          k.g * (me[i] * v[j] + v[i] * me[j] + q * delta) +
-                          k.h * q * v[i] * v[j];
+                          k.g * (me[i] * v[j] + v[i] * me[j] + q * delta) + k.h * q * v[i] * v[j];
         J(3 + i, 4 + j) = rotor_ij;
       }
     }
@@ -331,7 +337,8 @@ template <class T>
     Jacobian<T, 8, 6>& J = *J_m_b;
     T D[3][3];  // ∂ρ/∂β
     for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) D[i][j] = (i == j ? k.sinc_theta : T(0)) + k.c2 * beta[i] * beta[j];
+      for (int j = 0; j < 3; ++j)
+        D[i][j] = (i == j ? k.sinc_theta : T(0)) + k.c2 * beta[i] * beta[j];
     // [τ]× D: row i of the cross-product matrix of τ times D.
     T tauxD[3][3];
     for (int j = 0; j < 3; ++j) {
@@ -339,8 +346,8 @@ template <class T>
       tauxD[1][j] = tau[2] * D[0][j] - tau[0] * D[2][j];
       tauxD[2][j] = tau[0] * D[1][j] - tau[1] * D[0][j];
     }
-    const T rho_cross[3][3] = {{T(0), -rho[2], rho[1]}, {rho[2], T(0), -rho[0]},
-                               {-rho[1], rho[0], T(0)}};
+    const T rho_cross[3][3] = {
+        {T(0), -rho[2], rho[1]}, {rho[2], T(0), -rho[0]}, {-rho[1], rho[0], T(0)}};
     for (int j = 0; j < 3; ++j) {
       J(0, j) = -k.sinc_theta * beta[j];
       J(0, 3 + j) = T(0);
@@ -387,8 +394,7 @@ template <class T>
   if (J_b_m) {
     Jacobian<T, 6, 8>& J = *J_b_m;
     const T tau[3] = {b[3], b[4], b[5]};
-    const T me_cross[3][3] = {{T(0), -me[2], me[1]}, {me[2], T(0), -me[0]},
-                              {-me[1], me[0], T(0)}};
+    const T me_cross[3][3] = {{T(0), -me[2], me[1]}, {me[2], T(0), -me[0]}, {-me[1], me[0], T(0)}};
     const T v_cross[3][3] = {{T(0), -v[2], v[1]}, {v[2], T(0), -v[0]}, {-v[1], v[0], T(0)}};
     for (int i = 0; i < 3; ++i) {
       J(i, 0) = -v[i] * inv_r2;
