@@ -1,0 +1,124 @@
+#pragma once
+/// \file
+/// What to draw: the table, robots and geometric primitives, broken down at insertion into a flat
+/// list of unit shapes (sphere, cylinder, box, torus, square) with a model matrix and a colour.
+/// Building a scene needs no GL context; the Renderer draws it.
+///
+/// Bad input never reaches the renderer: an object with a non-finite pose or parameter, a
+/// non-positive size or a zero direction is skipped, and a message saying which object and why is
+/// appended to warnings().
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "conga/render/color.hpp"
+#include "conga/render/robot.hpp"
+
+namespace conga::render {
+
+enum class ShapeKind {
+  sphere,    ///< radius 1 about the origin
+  cylinder,  ///< radius 1 about the z axis, z in [0, 1], open ends
+  box,       ///< the cube [−½, ½]³
+  torus,     ///< ring radius 1 in the xy plane about z, tube radius Shape::tube_ratio
+  square,    ///< [−1, 1]² in the xy plane, normal +z, two-sided
+};
+
+/// One unit shape placed in the world. `object` numbers the add_*() call that produced it:
+/// translucent shapes of one object are blended as a single layer and objects are sorted far to
+/// near.
+struct Shape {
+  ShapeKind kind = ShapeKind::sphere;
+  Eigen::Matrix4d model = Eigen::Matrix4d::Identity();  ///< unit shape → world (may scale)
+  Color color;
+  double tube_ratio = 0.0;  ///< torus only: tube radius / ring radius, in (0, 1)
+  std::size_t object = 0;
+};
+
+/// Default sizes of the primitives, metres.
+struct PrimitiveSizes {
+  double point_radius = 0.025;
+  double segment_radius = 0.004;  ///< point-pair segments and lines
+  double line_half_length = 1.5;  ///< lines are drawn ± this from their anchor point
+  double circle_tube_radius = 0.007;
+  double plane_half_size = 0.6;  ///< planes are squares of side 2 × this
+  double plane_edge_radius = 0.003;
+  double frame_axis_length = 0.12;
+  double frame_axis_radius = 0.006;
+};
+
+class Scene {
+ public:
+  Scene() = default;
+  explicit Scene(const PrimitiveSizes& sizes) : sizes_(sizes) {}
+
+  /// An axis-aligned box; default the dual-arm table of franka_panda.md §6 (1 × 2 × 1 m, centre
+  /// (0, 0, 0.5), top face at z = 1).
+  void add_table(const Eigen::Vector3d& center = Eigen::Vector3d(0.0, 0.0, 0.5),
+                 const Eigen::Vector3d& size = Eigen::Vector3d(1.0, 2.0, 1.0),
+                 Color color = colors::table);
+  /// A box of the given size (metres) posed by `pose` (box centre → world).
+  void add_box(const Eigen::Isometry3d& pose, const Eigen::Vector3d& size, Color color);
+
+  /// A robot: every capsule of every link, in the robot's colour. A link with a non-finite pose
+  /// or capsule skips the whole robot (a half-drawn arm would mislead) with a warning.
+  void add_robot(const std::vector<RobotLink>& links, const RobotStyle& style);
+  /// One capsule in world coordinates.
+  void add_capsule(const Eigen::Vector3d& p1,
+                   const Eigen::Vector3d& p2,
+                   double radius,
+                   Color color = colors::robot_final);
+
+  /// A point as a small sphere.
+  void add_point(const Eigen::Vector3d& position, Color color = colors::point);
+  /// A point pair: its two points and a thin segment between them.
+  void add_point_pair(const Eigen::Vector3d& a,
+                      const Eigen::Vector3d& b,
+                      Color color = colors::point_pair);
+  /// A line through `point` along `direction` (any non-zero length), drawn as a thin cylinder
+  /// `line_half_length` to either side of `point`.
+  void add_line(const Eigen::Vector3d& point,
+                const Eigen::Vector3d& direction,
+                Color color = colors::line);
+  /// A circle as a thin ring (torus).
+  void add_circle(const Eigen::Vector3d& center,
+                  const Eigen::Vector3d& normal,
+                  double radius,
+                  Color color = colors::circle);
+  /// The plane n·x = distance (n normalised here), drawn as a translucent square with thin edges,
+  /// centred at the foot of `anchor` on the plane.
+  void add_plane(const Eigen::Vector3d& normal,
+                 double distance,
+                 const Eigen::Vector3d& anchor = Eigen::Vector3d::Zero(),
+                 Color color = colors::plane);
+  void add_sphere(const Eigen::Vector3d& center, double radius, Color color = colors::sphere);
+  /// A coordinate frame: x, y, z axes in red, green, blue, `length` long (default from sizes()).
+  void add_frame(const Eigen::Isometry3d& pose, double length = 0.0);
+
+  [[nodiscard]] const std::vector<Shape>& shapes() const noexcept { return shapes_; }
+  /// One message per skipped object, in insertion order.
+  [[nodiscard]] const std::vector<std::string>& warnings() const noexcept { return warnings_; }
+  [[nodiscard]] const PrimitiveSizes& sizes() const noexcept { return sizes_; }
+  [[nodiscard]] std::size_t object_count() const noexcept { return next_object_; }
+  void clear();
+
+ private:
+  std::size_t begin_object() { return next_object_++; }
+  void push_sphere(std::size_t object, const Eigen::Vector3d& center, double radius, Color color);
+  void push_cylinder(std::size_t object,
+                     const Eigen::Vector3d& from,
+                     const Eigen::Vector3d& to,
+                     double radius,
+                     Color color);
+  void warn(std::string message);
+
+  PrimitiveSizes sizes_;
+  std::vector<Shape> shapes_;
+  std::vector<std::string> warnings_;
+  std::size_t next_object_ = 0;
+};
+
+}  // namespace conga::render
