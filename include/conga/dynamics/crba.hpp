@@ -1,0 +1,70 @@
+#pragma once
+/// The joint-space mass matrix M(q) by the composite rigid body algorithm.
+///
+/// Worked in the base frame, where no transforms are needed between bodies: each body's inertia is
+/// moved once to the base origin, composites are plain sums from the tip inwards, and
+/// M_ji = S_jᵀ (I^c_i S_i) for j ≤ i, with S_i joint i's motion axis (a twist, i.e. a motor-algebra
+/// bivector, docs/math/dynamics.md §4) in base coordinates.
+#include <type_traits>
+
+#include "conga/dynamics/data.hpp"
+#include "conga/dynamics/joint_transform.hpp"
+#include "conga/dynamics/model.hpp"
+
+namespace conga::dynamics {
+
+/// M(q), full symmetric, into data.mass_matrix (also returned). Units kg·m² (revolute rows).
+/// Independent of gravity and of the base pose.
+template <class T, int N>
+inline const JointMatrix<T, N>& mass_matrix(const Model<T, N>& model,
+                                            Data<T, N>& data,
+                                            const std::type_identity_t<JointVector<T, N>>& q) {
+  detail::check_input(model, q, "q");
+  const int n = model.dof();
+
+  // Forward: base_T_i, composite seeds and the joint axes in base coordinates.
+  for (int i = 0; i < n; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    const Body<T>& body = model.bodies()[k];
+    detail::joint_transform(model, i, q[i], data.rotation[k], data.translation[k]);
+    if (i == 0) {
+      data.base_rotation[k] = data.rotation[k];
+      data.base_translation[k] = data.translation[k];
+    } else {
+      data.base_translation[k] =
+          data.base_translation[k - 1] + data.base_rotation[k - 1] * data.translation[k];
+      data.base_rotation[k] = data.base_rotation[k - 1] * data.rotation[k];
+    }
+    data.composite[k] = body.inertia.transformed(data.base_rotation[k], data.base_translation[k]);
+    const Vector3<T> axis = data.base_rotation[k] * body.axis;
+    if (body.type == JointType::revolute) {
+      // Rotation about the line through o_i along u: at the base origin the velocity is o_i × u.
+      data.base_axis_angular[k] = axis;
+      data.base_axis_linear[k] = detail::cross(data.base_translation[k], axis);
+    } else {
+      data.base_axis_angular[k].setZero();
+      data.base_axis_linear[k] = axis;
+    }
+  }
+
+  // Backward: composites, then the column block of M belonging to joint i.
+  for (int i = n - 1; i >= 0; --i) {
+    const auto k = static_cast<std::size_t>(i);
+    if (i < n - 1) data.composite[k] += data.composite[k + 1];
+    const SpatialInertia<T>& Ic = data.composite[k];
+    const Vector3<T>& sw = data.base_axis_angular[k];
+    const Vector3<T>& sv = data.base_axis_linear[k];
+    // Wrench needed to move the composite along S_i at unit rate: [Ī ω + h × v; m v − h × ω].
+    const Vector3<T> moment = Ic.rotational * sw + detail::cross(Ic.first_moment, sv);
+    const Vector3<T> force = Ic.mass * sv - detail::cross(Ic.first_moment, sw);
+    for (int j = 0; j <= i; ++j) {
+      const auto l = static_cast<std::size_t>(j);
+      const T mji = data.base_axis_angular[l].dot(moment) + data.base_axis_linear[l].dot(force);
+      data.mass_matrix(j, i) = mji;
+      data.mass_matrix(i, j) = mji;
+    }
+  }
+  return data.mass_matrix;
+}
+
+}  // namespace conga::dynamics

@@ -1,0 +1,77 @@
+#pragma once
+/// Workspace of the dynamics algorithms: every intermediate per-body quantity and the outputs.
+///
+/// Built once per model (`Data data(model)`); the algorithms then write into it and never touch
+/// the heap, for either joint-count variant. Quantities are in each body's own frame unless the
+/// name says "base" (the chain's base frame). Spatial quantities are kept as pairs of 3-vectors
+/// (angular, linear) rather than 6-vectors: see docs/math/dynamics.md §2 for the correspondence
+/// to motor-algebra bivectors.
+#include <Eigen/Cholesky>
+
+#include "conga/dynamics/model.hpp"
+#include "conga/dynamics/types.hpp"
+
+namespace conga::dynamics {
+
+template <class T, int N = Eigen::Dynamic>
+struct Data {
+  // --- joint transforms at the current q: parent_T_i = (rotation[i], translation[i]) ---------
+  PerBody<Matrix3<T>, N> rotation{};
+  PerBody<Vector3<T>, N> translation{};
+
+  // --- recursive Newton–Euler (body frames) ---------------------------------------------------
+  PerBody<Vector3<T>, N> angular_velocity{};      ///< ω_i [rad/s]
+  PerBody<Vector3<T>, N> linear_velocity{};       ///< velocity of body i's origin [m/s]
+  PerBody<Vector3<T>, N> angular_acceleration{};  ///< [rad/s²]
+  PerBody<Vector3<T>, N> linear_acceleration{};   ///< spatial (not classical) linear part, with −g
+  PerBody<Vector3<T>, N> moment{};                ///< joint-transmitted moment about origin [N·m]
+  PerBody<Vector3<T>, N> force{};                 ///< joint-transmitted force [N]
+
+  // --- composite rigid body algorithm (base frame) -------------------------------------------
+  PerBody<Matrix3<T>, N> base_rotation{};     ///< base_R_i
+  PerBody<Vector3<T>, N> base_translation{};  ///< origin of body i in the base frame
+  PerBody<SpatialInertia<T>, N> composite{};  ///< inertia of bodies i..n−1 about the base origin
+  PerBody<Vector3<T>, N> base_axis_angular{};  ///< angular part of joint i's motion axis, base frame
+  PerBody<Vector3<T>, N> base_axis_linear{};   ///< linear part at the base origin, base frame
+
+  // --- articulated body algorithm (body frames, angular-first 6×6) ---------------------------
+  PerBody<Matrix6<T>, N> articulated_inertia{};
+  PerBody<Vector6<T>, N> bias_force{};          ///< pA, angular first
+  PerBody<Vector6<T>, N> bias_acceleration{};   ///< c = v × S q̇, angular first
+  PerBody<Vector6<T>, N> joint_force_column{};  ///< U = IA S
+  PerBody<Vector6<T>, N> acceleration6{};       ///< body acceleration, angular first
+  JointVector<T, N> inverse_joint_inertia;      ///< 1 / D_i
+  JointVector<T, N> joint_bias;                 ///< u_i = τ_i − Sᵀ pA
+
+  // --- outputs ----------------------------------------------------------------------------------
+  JointVector<T, N> tau;              ///< last rnea / gravity / nonlinear-effects result [N·m, N]
+  JointMatrix<T, N> mass_matrix;      ///< last mass_matrix result, full symmetric
+  JointVector<T, N> ddq;              ///< last forward-dynamics result [rad/s², m/s²]
+  Eigen::LLT<JointMatrix<T, N>> mass_matrix_cholesky;  ///< of mass_matrix, for forward dynamics
+
+  explicit Data(const Model<T, N>& model)
+      : inverse_joint_inertia(model.dof()),
+        joint_bias(model.dof()),
+        tau(model.dof()),
+        mass_matrix(model.dof(), model.dof()),
+        ddq(model.dof()),
+        mass_matrix_cholesky(model.dof()) {
+    if constexpr (N == Eigen::Dynamic) {
+      const auto n = static_cast<std::size_t>(model.dof());
+      for (auto* v : {&rotation, &base_rotation}) v->resize(n);
+      for (auto* v : {&translation, &angular_velocity, &linear_velocity, &angular_acceleration,
+                      &linear_acceleration, &moment, &force, &base_translation,
+                      &base_axis_angular, &base_axis_linear})
+        v->resize(n);
+      composite.resize(n);
+      articulated_inertia.resize(n);
+      for (auto* v : {&bias_force, &bias_acceleration, &joint_force_column, &acceleration6})
+        v->resize(n);
+    }
+    tau.setZero();
+    ddq.setZero();
+    mass_matrix.setZero();
+  }
+};
+
+}  // namespace conga::dynamics

@@ -1,0 +1,189 @@
+#pragma once
+/// The dynamics model of a serial chain: one rigid body per moving joint.
+///
+/// Body i hangs from body i−1 (body −1 is the fixed base) through joint i. Its frame is the
+/// parent's frame moved by the joint origin (R0_i, p0_i) and then by the joint motion about or
+/// along the unit `axis` (given in body i's own frame, so it does not move with q):
+///     parent_T_i(q) = (R0_i, p0_i) · Rot(axis, q)          revolute
+///     parent_T_i(q) = (R0_i, p0_i) · Trans(axis · q)       prismatic
+/// This is the kinematics module's joint description (origin motor + axis) with fixed joints
+/// folded into the next origin and their bodies' inertia merged into the body they are welded to.
+/// The base frame has pose world_T_base = (base_rotation, base_translation); gravity is given in
+/// WORLD axes, so a tilted base changes the torques (docs/math/dynamics.md §3).
+#include <cmath>
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+#include "conga/dynamics/spatial_inertia.hpp"
+#include "conga/dynamics/types.hpp"
+
+namespace conga::dynamics {
+
+enum class JointType : std::uint8_t { revolute, prismatic };
+
+/// One moving joint and the rigid body it carries.
+template <class T>
+struct Body {
+  JointType type = JointType::revolute;
+  Vector3<T> axis = Vector3<T>::UnitZ();                     ///< unit, in this body's frame
+  Matrix3<T> origin_rotation = Matrix3<T>::Identity();       ///< R0: parent axes ← body axes at q=0
+  Vector3<T> origin_translation = Vector3<T>::Zero();        ///< p0: body origin in parent [m]
+  SpatialInertia<T> inertia;                                 ///< about the body origin, body axes
+
+  template <class U>
+  Body<U> cast() const {
+    Body<U> b;
+    b.type = type;
+    b.axis = axis.template cast<U>();
+    b.origin_rotation = origin_rotation.template cast<U>();
+    b.origin_translation = origin_translation.template cast<U>();
+    b.inertia = inertia.template cast<U>();
+    return b;
+  }
+};
+
+/// Immutable joint geometry plus mutable inertias, base pose, tool frame and gravity.
+///
+/// `N` > 0: exactly N bodies, all storage fixed-size. `N == Eigen::Dynamic`: any count ≥ 1.
+/// Construction validates every body (unit-normable axis, orthonormal origin rotation, finite
+/// values, valid inertia) and throws std::invalid_argument naming the body and the problem.
+template <class T, int N = Eigen::Dynamic>
+class Model {
+ public:
+  using Scalar = T;
+  static constexpr int joints_at_compile_time = N;
+  using Bodies = PerBody<Body<T>, N>;
+
+  /// Per-body constants derived once from the joint geometry so that a joint transform costs
+  /// 18 multiply-adds: R(q) = R0 + sin q · A + (1 − cos q) · B with A = R0[a]×, B = R0[a]×²
+  /// (Rodrigues' formula multiplied through by R0), and for a prismatic joint p(q) = p0 + q · d,
+  /// d = R0 a.
+  struct JointCache {
+    Matrix3<T> rotation_sin = Matrix3<T>::Zero();      ///< A = R0 [a]×
+    Matrix3<T> rotation_versine = Matrix3<T>::Zero();  ///< B = R0 [a]×²
+    Vector3<T> slide_direction = Vector3<T>::Zero();   ///< d = R0 a
+  };
+
+  explicit Model(Bodies bodies) : bodies_(std::move(bodies)) {
+    if (bodies_.empty()) throw std::invalid_argument("dynamics::Model: a chain needs at least one body");
+    if constexpr (N == Eigen::Dynamic) cache_.resize(bodies_.size());
+    for (std::size_t i = 0; i < bodies_.size(); ++i) prepare_body(i);
+  }
+
+  int dof() const { return static_cast<int>(bodies_.size()); }
+  const Bodies& bodies() const { return bodies_; }
+  const Body<T>& body(int i) const { return bodies_.at(static_cast<std::size_t>(i)); }
+  const JointCache& joint_cache(int i) const { return cache_[static_cast<std::size_t>(i)]; }
+
+  /// Replace body i's inertia (e.g. to add a payload); validated like in the constructor.
+  void set_inertia(int i, const SpatialInertia<T>& inertia) {
+    check_index(i, "set_inertia");
+    inertia.validate(body_name(static_cast<std::size_t>(i)));
+    bodies_[static_cast<std::size_t>(i)].inertia = inertia;
+  }
+
+  /// world_T_base. Only the rotation enters fixed-base dynamics (it turns world gravity into
+  /// base axes); the translation enters the potential energy and world-aligned wrenches' lever
+  /// arms are taken at the tool, so it does not matter there.
+  void set_base(const Matrix3<T>& rotation, const Vector3<T>& translation) {
+    check_rotation(rotation, "dynamics::Model::set_base: rotation");
+    check_finite(translation, "dynamics::Model::set_base: translation");
+    base_rotation_ = rotation;
+    base_translation_ = translation;
+  }
+  const Matrix3<T>& base_rotation() const { return base_rotation_; }
+  const Vector3<T>& base_translation() const { return base_translation_; }
+
+  /// Tool (end-effector) frame on the last body: last_T_tool. External wrenches act here.
+  void set_tool(const Matrix3<T>& rotation, const Vector3<T>& translation) {
+    check_rotation(rotation, "dynamics::Model::set_tool: rotation");
+    check_finite(translation, "dynamics::Model::set_tool: translation");
+    tool_rotation_ = rotation;
+    tool_translation_ = translation;
+  }
+  const Matrix3<T>& tool_rotation() const { return tool_rotation_; }
+  const Vector3<T>& tool_translation() const { return tool_translation_; }
+
+  /// Gravitational acceleration in WORLD axes [m/s²]; default (0, 0, −9.81).
+  void set_gravity(const Vector3<T>& gravity_world) {
+    check_finite(gravity_world, "dynamics::Model::set_gravity");
+    gravity_world_ = gravity_world;
+  }
+  const Vector3<T>& gravity() const { return gravity_world_; }
+  /// Gravity in base axes: base_Rᵀ_world · g. This is the only place the base pose enters the
+  /// rigid-body terms of a fixed-base chain.
+  Vector3<T> gravity_in_base() const { return base_rotation_.transpose() * gravity_world_; }
+
+  /// Same model in another scalar type (float, ceres::Jet, ...).
+  template <class U>
+  Model<U, N> cast() const {
+    typename Model<U, N>::Bodies out{};
+    if constexpr (N == Eigen::Dynamic) out.resize(bodies_.size());
+    for (std::size_t i = 0; i < bodies_.size(); ++i) out[i] = bodies_[i].template cast<U>();
+    Model<U, N> m(std::move(out));
+    m.set_base(base_rotation_.template cast<U>(), base_translation_.template cast<U>());
+    m.set_tool(tool_rotation_.template cast<U>(), tool_translation_.template cast<U>());
+    m.set_gravity(gravity_world_.template cast<U>());
+    return m;
+  }
+
+ private:
+  static std::string body_name(std::size_t i) { return "dynamics::Model: body " + std::to_string(i); }
+
+  void check_index(int i, const char* what) const {
+    if (i < 0 || i >= dof())
+      throw std::out_of_range(std::string("dynamics::Model::") + what + ": body index " +
+                              std::to_string(i) + " out of range");
+  }
+
+  template <class Derived>
+  static void check_finite(const Eigen::MatrixBase<Derived>& x, const std::string& what) {
+    using std::isfinite;
+    for (Eigen::Index r = 0; r < x.rows(); ++r)
+      for (Eigen::Index c = 0; c < x.cols(); ++c)
+        if (!isfinite(x(r, c))) throw std::invalid_argument(what + " is not finite");
+  }
+
+  static void check_rotation(const Matrix3<T>& R, const std::string& what) {
+    using std::abs;
+    check_finite(R, what);
+    const Matrix3<T> E = R.transpose() * R - Matrix3<T>::Identity();
+    T worst(0);
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c)
+        if (abs(E(r, c)) > worst) worst = abs(E(r, c));
+    // float inertial data is typed with ~7 digits; 1e-5 still rejects anything that is not a
+    // rotation while accepting a rounded one.
+    if (worst > T(1e-5) || R.determinant() < T(0))
+      throw std::invalid_argument(what + " is not a rotation matrix (RᵀR ≠ 1 or det < 0)");
+  }
+
+  void prepare_body(std::size_t i) {
+    using std::sqrt;
+    Body<T>& b = bodies_[i];
+    const std::string name = body_name(i);
+    check_finite(b.axis, name + ": joint axis");
+    const T norm = sqrt(b.axis.squaredNorm());
+    if (!(norm > T(1e-9))) throw std::invalid_argument(name + ": joint axis has zero length");
+    b.axis /= norm;
+    check_rotation(b.origin_rotation, name + ": joint origin rotation");
+    check_finite(b.origin_translation, name + ": joint origin translation");
+    b.inertia.validate(name + " inertia");
+    const Matrix3<T> S = detail::skew(b.axis);
+    cache_[i].rotation_sin = b.origin_rotation * S;
+    cache_[i].rotation_versine = cache_[i].rotation_sin * S;
+    cache_[i].slide_direction = b.origin_rotation * b.axis;
+  }
+
+  Bodies bodies_;
+  PerBody<JointCache, N> cache_{};
+  Matrix3<T> base_rotation_ = Matrix3<T>::Identity();
+  Vector3<T> base_translation_ = Vector3<T>::Zero();
+  Matrix3<T> tool_rotation_ = Matrix3<T>::Identity();
+  Vector3<T> tool_translation_ = Vector3<T>::Zero();
+  Vector3<T> gravity_world_ = Vector3<T>(T(0), T(0), T(-9.81));
+};
+
+}  // namespace conga::dynamics

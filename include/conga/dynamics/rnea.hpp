@@ -1,0 +1,175 @@
+#pragma once
+/// Inverse dynamics by the recursive Newton–Euler algorithm, and its two special cases
+/// g(q) = rnea(q, 0, 0) and C(q, q̇) q̇ + g(q) = rnea(q, q̇, 0).
+///
+/// τ = M(q) q̈ + C(q, q̇) q̇ + g(q) − Jᵀ w_ext. Rigid-body terms only: joint friction is kept apart
+/// (friction.hpp); add `friction_torque(friction, q̇)` to obtain motor torques.
+///
+/// Gravity is the model's WORLD gravity turned into base axes (Model::gravity_in_base), and enters
+/// as a fictitious upward acceleration of the base (a_base = −g): the base pose is then correct by
+/// construction, however the base is tilted or rotated. The outputs are written to data.tau;
+/// nothing is allocated. A non-finite or wrongly sized input throws std::invalid_argument.
+///
+/// Pitfall: the returned reference IS data.tau. Copy it into a vector before the next call on the
+/// same Data (`rnea(m, d, ...) - gravity_torque(m, d, q)` subtracts data.tau from itself).
+#include <type_traits>
+
+#include "conga/dynamics/data.hpp"
+#include "conga/dynamics/external_wrench.hpp"
+#include "conga/dynamics/joint_transform.hpp"
+#include "conga/dynamics/model.hpp"
+
+namespace conga::dynamics {
+namespace detail {
+
+/// One RNEA sweep in body frames with spatial quantities as (angular, linear) 3-vector pairs.
+/// kVelocity / kAcceleration drop the q̇ and q̈ terms at compile time, so g(q) costs a third of
+/// a full rnea.
+template <bool kVelocity, bool kAcceleration, class T, int N>
+inline const JointVector<T, N>& rnea_sweep(const Model<T, N>& model,
+                                           Data<T, N>& data,
+                                           const std::type_identity_t<JointVector<T, N>>& q,
+                                           const std::type_identity_t<JointVector<T, N>>* qd,
+                                           const std::type_identity_t<JointVector<T, N>>* qdd,
+                                           const std::type_identity_t<ExternalWrench<T>>* ext) {
+  const int n = model.dof();
+  // Base: at rest, accelerating upwards at −g (gravity in base axes).
+  Vector3<T> w_parent = Vector3<T>::Zero();
+  Vector3<T> v_parent = Vector3<T>::Zero();
+  Vector3<T> dw_parent = Vector3<T>::Zero();
+  Vector3<T> dv_parent = -model.gravity_in_base();
+
+  for (int i = 0; i < n; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    const Body<T>& body = model.bodies()[k];
+    Matrix3<T>& E = data.rotation[k];
+    Vector3<T>& p = data.translation[k];
+    joint_transform(model, i, q[i], E, p);
+    const Vector3<T>& a = body.axis;
+    const bool revolute = body.type == JointType::revolute;
+
+    // Motion transform parent → body: [ω; v] ↦ [Eᵀω; Eᵀ(v + ω × p)]; the same for accelerations.
+    Vector3<T> w, v, dw, dv;
+    if constexpr (kVelocity) {
+      w = E.transpose() * w_parent;
+      v = E.transpose() * (v_parent + cross(w_parent, p));
+    }
+    if constexpr (kVelocity || kAcceleration) {
+      dw = E.transpose() * dw_parent;
+      dv = E.transpose() * (dv_parent + cross(dw_parent, p));
+    } else {
+      dv = E.transpose() * dv_parent;  // ω = v = dω = 0 along the whole chain
+    }
+    if constexpr (kVelocity) {
+      const T qdi = (*qd)[i];
+      // S q̇ and the velocity-product term v_i × (S q̇) of the spatial acceleration.
+      if (revolute) {
+        w += qdi * a;
+        dw += qdi * cross(w, a);
+        dv += qdi * cross(v, a);
+      } else {
+        v += qdi * a;
+        dv += qdi * cross(w, a);
+      }
+    }
+    if constexpr (kAcceleration) {
+      const T qddi = (*qdd)[i];
+      if (revolute)
+        dw += qddi * a;
+      else
+        dv += qddi * a;
+    }
+
+    // Newton–Euler for body i about its origin: F = I A + V ×* (I V).
+    const SpatialInertia<T>& I = body.inertia;
+    Vector3<T> moment, force;
+    if constexpr (kVelocity || kAcceleration) {
+      moment = I.rotational * dw + cross(I.first_moment, dv);
+      force = I.mass * dv - cross(I.first_moment, dw);
+    } else {
+      moment = cross(I.first_moment, dv);
+      force = I.mass * dv;
+    }
+    if constexpr (kVelocity) {
+      const Vector3<T> angular_momentum = I.rotational * w + cross(I.first_moment, v);
+      const Vector3<T> linear_momentum = I.mass * v - cross(I.first_moment, w);
+      moment += cross(w, angular_momentum) + cross(v, linear_momentum);
+      force += cross(w, linear_momentum);
+      data.angular_velocity[k] = w;
+      data.linear_velocity[k] = v;
+      w_parent = w;
+      v_parent = v;
+    }
+    if constexpr (kVelocity || kAcceleration) {
+      data.angular_acceleration[k] = dw;
+      dw_parent = dw;
+    }
+    data.linear_acceleration[k] = dv;
+    dv_parent = dv;
+    data.moment[k] = moment;
+    data.force[k] = force;
+  }
+
+  if (ext != nullptr) {
+    Vector3<T> moment, force;
+    external_wrench_on_last_body(model, data, *ext, moment, force);
+    data.moment[static_cast<std::size_t>(n - 1)] -= moment;
+    data.force[static_cast<std::size_t>(n - 1)] -= force;
+  }
+
+  // Backward: τ_i = S_iᵀ F_i, and F_i is transmitted to the parent through the force transform
+  // [n; f] ↦ [E n + p × E f; E f].
+  for (int i = n - 1; i >= 0; --i) {
+    const auto k = static_cast<std::size_t>(i);
+    const Body<T>& body = model.bodies()[k];
+    data.tau[i] = body.type == JointType::revolute ? body.axis.dot(data.moment[k])
+                                                   : body.axis.dot(data.force[k]);
+    if (i > 0) {
+      const Vector3<T> f = data.rotation[k] * data.force[k];
+      data.force[k - 1] += f;
+      data.moment[k - 1] += data.rotation[k] * data.moment[k] + cross(data.translation[k], f);
+    }
+  }
+  return data.tau;
+}
+
+}  // namespace detail
+
+/// τ = M(q) q̈ + C(q, q̇) q̇ + g(q) − Jᵀ w_ext, into data.tau (also returned).
+/// Units: rad, rad/s, rad/s² (m, m/s, m/s² for prismatic joints) → N·m (N).
+template <class T, int N>
+inline const JointVector<T, N>& rnea(const Model<T, N>& model,
+                                     Data<T, N>& data,
+                                     const std::type_identity_t<JointVector<T, N>>& q,
+                                     const std::type_identity_t<JointVector<T, N>>& qd,
+                                     const std::type_identity_t<JointVector<T, N>>& qdd,
+                                     const ExternalWrench<T>* external_wrench = nullptr) {
+  detail::check_input(model, q, "q");
+  detail::check_input(model, qd, "qd");
+  detail::check_input(model, qdd, "qdd");
+  return detail::rnea_sweep<true, true>(model, data, q, &qd, &qdd, external_wrench);
+}
+
+/// Gravity torques g(q) = rnea(q, 0, 0), into data.tau.
+template <class T, int N>
+inline const JointVector<T, N>& gravity_torque(const Model<T, N>& model,
+                                               Data<T, N>& data,
+                                               const std::type_identity_t<JointVector<T, N>>& q) {
+  detail::check_input(model, q, "q");
+  return detail::rnea_sweep<false, false>(model, data, q, nullptr, nullptr, nullptr);
+}
+
+/// Nonlinear effects C(q, q̇) q̇ + g(q) (− Jᵀ w_ext if given) = rnea(q, q̇, 0), into data.tau.
+template <class T, int N>
+inline const JointVector<T, N>& nonlinear_effects(
+    const Model<T, N>& model,
+    Data<T, N>& data,
+    const std::type_identity_t<JointVector<T, N>>& q,
+    const std::type_identity_t<JointVector<T, N>>& qd,
+    const ExternalWrench<T>* external_wrench = nullptr) {
+  detail::check_input(model, q, "q");
+  detail::check_input(model, qd, "qd");
+  return detail::rnea_sweep<true, false>(model, data, q, &qd, nullptr, external_wrench);
+}
+
+}  // namespace conga::dynamics

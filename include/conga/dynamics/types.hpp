@@ -1,0 +1,51 @@
+#pragma once
+/// Small type vocabulary shared by the dynamics headers.
+///
+/// Every algorithm is templated on the scalar `T` (double, float, ceres::Jet) and on the joint
+/// count `N`: a positive `N` is the fixed-size fast path (all storage in `std::array` and
+/// fixed-size Eigen objects, nothing on the heap), `N == Eigen::Dynamic` the run-time sized
+/// variant (storage sized once, when the model or the workspace is built).
+#include <Eigen/Core>
+#include <array>
+#include <type_traits>
+#include <vector>
+
+namespace conga::dynamics {
+
+template <class T>
+using Vector3 = Eigen::Matrix<T, 3, 1>;
+template <class T>
+using Matrix3 = Eigen::Matrix<T, 3, 3>;
+template <class T>
+using Vector6 = Eigen::Matrix<T, 6, 1>;
+template <class T>
+using Matrix6 = Eigen::Matrix<T, 6, 6>;
+
+/// Joint-space vector (q, q̇, q̈, τ) of a chain with N joints.
+template <class T, int N>
+using JointVector = Eigen::Matrix<T, N, 1>;
+/// Joint-space matrix (the mass matrix) of a chain with N joints.
+template <class T, int N>
+using JointMatrix = Eigen::Matrix<T, N, N>;
+
+/// Per-body storage: a `std::array` for a compile-time joint count, a `std::vector` otherwise.
+template <class X, int N>
+using PerBody = std::conditional_t<N == Eigen::Dynamic, std::vector<X>, std::array<X, (N > 0 ? N : 0)>>;
+
+namespace detail {
+/// a × b written out: Eigen's cross() is fine for double but this keeps Jet code lean.
+template <class T>
+inline Vector3<T> cross(const Vector3<T>& a, const Vector3<T>& b) {
+  return Vector3<T>(a.y() * b.z() - a.z() * b.y(), a.z() * b.x() - a.x() * b.z(),
+                    a.x() * b.y() - a.y() * b.x());
+}
+/// [a]×, the matrix with [a]× b = a × b.
+template <class T>
+inline Matrix3<T> skew(const Vector3<T>& a) {
+  Matrix3<T> S;
+  S << T(0), -a.z(), a.y(), a.z(), T(0), -a.x(), -a.y(), a.x(), T(0);
+  return S;
+}
+}  // namespace detail
+
+}  // namespace conga::dynamics

@@ -1,0 +1,13 @@
+# Dynamics tests: one executable per header (tests/dynamics/<header>_test.cpp).
+find_package(Ceres QUIET)
+set(_conga_dynamics_tests
+    spatial_inertia model joint_transform rnea crba aba forward_dynamics friction energy)
+foreach(t ${_conga_dynamics_tests})
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${t}_test.cpp)
+    conga_add_test(dynamics_${t}_test SOURCES ${t}_test.cpp)
+    if(Ceres_FOUND)
+      target_link_libraries(dynamics_${t}_test PRIVATE Ceres::ceres)
+      target_compile_definitions(dynamics_${t}_test PRIVATE CONGA_HAVE_CERES=1)
+    endif()
+  endif()
+endforeach()
