@@ -1,5 +1,8 @@
 # One test executable per CDTS header (tests mirror include/conga/cdts/).
-foreach(name jacobian_products relative_motor absolute_motor cooperative_pointpair dual_arm)
+foreach(name jacobian_products relative_motor absolute_motor cooperative_pointpair dual_arm
+             motor_target_residual primitive_reaching_residual cooperative_reaching_residual
+             containment_residual distance_residual line_alignment_residual absolute_line_residual
+             cooperative_task_space)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${name}_test.cpp)
     conga_add_test(cdts_${name}_test SOURCES ${name}_test.cpp)
   endif()

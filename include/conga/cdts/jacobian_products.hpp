@@ -118,25 +118,42 @@ inline void commutator_columns(const A& a, const Eigen::MatrixBase<DIn>& in, DOu
   map_columns<T, In>(in, out, [&](const Multivector<T, In>& x) { return eval(commutator(av, x)); });
 }
 
-/// Jacobian of the sandwich Y(q) = M(q) X M̃(q) of a constant primitive X of a single grade,
-/// given J_m_q = ∂M/∂q (8×N): column j is 2⟨(∂M/∂q_j) X M̃⟩ on the blades of `apply(M, X)`.
-/// Returns Y = apply(M, X) itself (bit-identical to the value-only call).
-template <class T, Mask MX, class DJ, class DOut>
-inline Multivector<T, sandwich_mask_v<masks::motor, MX>> sandwich_jacobian(
-    const Motor<T>& M,
-    const Eigen::MatrixBase<DJ>& J_m_q,
-    const Multivector<T, MX>& X,
-    DOut&& J_y_q) {
+/// The differential of the sandwich Y = V X Ṽ with respect to the versor V (a motor, rotor or
+/// translator) for a constant primitive X of a single grade: dY = 2⟨dV (X Ṽ)⟩ on the blades of
+/// `apply(V, X)`. Linear in dV; one typed product per call. Used column by column.
+template <class T, Mask MV, Mask MX>
+class SandwichDifferential {
   static_assert(jacobian_detail::is_homogeneous_v<Multivector<T, MX>>,
-                "sandwich_jacobian needs a primitive of a single grade");
-  constexpr Mask out = sandwich_mask_v<masks::motor, MX>;
-  const auto X_Mrev = eval(X * reverse(M));
-  map_columns<T, masks::motor>(J_m_q, J_y_q, [&](const Motor<T>& dM) {
-    Multivector<T, out> y = project<out>(dM * X_Mrev);
+                "the sandwich differential needs a primitive of a single grade");
+
+ public:
+  static constexpr Mask result_mask = sandwich_mask_v<MV, MX>;
+  using Result = Multivector<T, result_mask>;
+
+  SandwichDifferential(const Multivector<T, MV>& V, const Multivector<T, MX>& X)
+      : X_V_reverse_(X * reverse(V)) {}
+
+  [[nodiscard]] Result operator()(const Multivector<T, MV>& dV) const {
+    Result y = project<result_mask>(dV * X_V_reverse_);
     for (auto& c : y.c) c = T(2) * c;
     return y;
-  });
-  return apply(M, X);
+  }
+
+ private:
+  Multivector<T, product_mask_v<ProductKind::geometric, MX, MV>> X_V_reverse_;
+};
+
+/// Jacobian of the sandwich Y(q) = V(q) X Ṽ(q) of a constant primitive X of a single grade,
+/// given J_v_q = ∂V/∂q (one row per blade of V, e.g. 8 × N for a motor): column j is
+/// 2⟨(∂V/∂q_j) X Ṽ⟩. Returns Y = apply(V, X) (bit-identical to the value-only call).
+template <class T, Mask MV, Mask MX, class DJ, class DOut>
+inline Multivector<T, sandwich_mask_v<MV, MX>> sandwich_jacobian(const Multivector<T, MV>& V,
+                                                                 const Eigen::MatrixBase<DJ>& J_v_q,
+                                                                 const Multivector<T, MX>& X,
+                                                                 DOut&& J_y_q) {
+  const SandwichDifferential<T, MV, MX> differential(V, X);
+  map_columns<T, MV>(J_v_q, J_y_q, differential);
+  return apply(V, X);
 }
 
 }  // namespace conga::cdts

@@ -1,0 +1,47 @@
+#pragma once
+/// Cooperative containment (paper eq. 19–20, experiment B and Fig. 2): E = X_d × P, the
+/// commutator ½(X_d P − P X_d) of a primitive with the cooperative pointpair, J = X_d × J_p_q.
+///
+/// P = X1 ∧ X2 generates the conformal flow that fixes X1 and X2 and moves every other point
+/// along the circles through both; X_d × P is the rate at which that flow changes X_d, so it is
+/// zero exactly when X_d is carried into itself, i.e. when X_d passes through both end effectors
+/// (and trivially when P = 0, the coincident case of section III-B). X_d in OPNS form: a Circle
+/// (rows: the 10 grade-3 blades), a Sphere or a Plane (grade 4, 5 resp. fewer rows), a Line
+/// (grade 3). The rows are the blades of `blades` in blade order.
+#include "conga/cdts/residual.hpp"
+
+namespace conga::cdts {
+
+template <class T, int N1, int N2, Mask Primitive>
+class ContainmentResidual : public Residual<ContainmentResidual<T, N1, N2, Primitive>, T, N1, N2> {
+  using Base = Residual<ContainmentResidual<T, N1, N2, Primitive>, T, N1, N2>;
+
+ public:
+  using Workspace = typename Base::Workspace;
+  static constexpr Mask blades =
+      product_mask_v<ProductKind::commutator, Primitive, masks::point_pair>;
+  static constexpr int rows_at_compile_time = mask_size(blades);
+  static_assert(rows_at_compile_time > 0, "X_d × P is identically zero for this type");
+
+  ContainmentResidual(SharedWorkspace<T, N1, N2> workspace,
+                      const Multivector<T, Primitive>& primitive)
+      : Base(std::move(workspace)), primitive_(primitive) {}
+
+  template <class R, class J>
+  void evaluate(Workspace& ws, R&& r, J* J_r_q) const {
+    if (J_r_q != nullptr)
+      commutator_columns<masks::point_pair>(primitive_, ws.cooperative_pointpair_jacobian(),
+                                            *J_r_q);
+    residual_detail::write_value(
+        r, Multivector<T, blades>(commutator(primitive_, ws.cooperative_pointpair())));
+  }
+
+ private:
+  Multivector<T, Primitive> primitive_;
+};
+
+template <class T, int N1, int N2, Mask Primitive>
+ContainmentResidual(SharedWorkspace<T, N1, N2>, const Multivector<T, Primitive>&)
+    -> ContainmentResidual<T, N1, N2, Primitive>;
+
+}  // namespace conga::cdts

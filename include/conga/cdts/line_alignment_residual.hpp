@@ -1,0 +1,65 @@
+#pragma once
+/// Line alignment (paper eq. 24, experiment C): E = (M1 L1 M̃1) × (M2 L2 M̃2), the commutator of
+/// two lines fixed in the end-effector frames, moved into the world.
+///
+/// The commutator of two lines (grade 3) has grade 2; it vanishes exactly when the lines are the
+/// same line (either direction): parallel but distinct lines leave a translation part, skew or
+/// crossing lines a rotation part. Rows: the blades of `blades` in blade order.
+/// Jacobian: [∂Y1 × Y2 | Y1 × ∂Y2], ∂Y_k = 2⟨∂M_k L_k M̃_k⟩ (fused per column).
+#include "conga/cdts/residual.hpp"
+
+namespace conga::cdts {
+
+template <class T, int N1, int N2, Mask First = masks::line, Mask Second = masks::line>
+class LineAlignmentResidual
+    : public Residual<LineAlignmentResidual<T, N1, N2, First, Second>, T, N1, N2> {
+  using Base = Residual<LineAlignmentResidual<T, N1, N2, First, Second>, T, N1, N2>;
+  using Differential1 = SandwichDifferential<T, masks::motor, First>;
+  using Differential2 = SandwichDifferential<T, masks::motor, Second>;
+
+ public:
+  using Workspace = typename Base::Workspace;
+  static constexpr Mask blades = product_mask_v<ProductKind::commutator,
+                                                Differential1::result_mask,
+                                                Differential2::result_mask>;
+  static constexpr int rows_at_compile_time = mask_size(blades);
+
+  /// `line1` in end-effector frame 1, `line2` in end-effector frame 2 (OPNS lines; the paper's
+  /// x-axis line is e0 ∧ (e0 + e1 + ½e∞) ∧ e∞ = line({0,0,0}, {1,0,0})).
+  LineAlignmentResidual(SharedWorkspace<T, N1, N2> workspace,
+                        const Multivector<T, First>& line1,
+                        const Multivector<T, Second>& line2)
+      : Base(std::move(workspace)), line1_(line1), line2_(line2) {}
+
+  template <class R, class J>
+  void evaluate(Workspace& ws, R&& r, J* J_r_q) const {
+    const auto Y1 = apply(ws.motor1(), line1_);
+    const auto Y2 = apply(ws.motor2(), line2_);
+    if (J_r_q != nullptr) {
+      const auto& a1 = ws.arm1();
+      const auto& a2 = ws.arm2();
+      const Eigen::Index n1 = a1.joints(), n2 = a2.joints();
+      const Differential1 d1(a1.motor, line1_);
+      const Differential2 d2(a2.motor, line2_);
+      map_columns<T, masks::motor>(a1.jacobian, J_r_q->leftCols(n1), [&](const Motor<T>& dM) {
+        return Multivector<T, blades>(commutator(d1(dM), Y2));
+      });
+      map_columns<T, masks::motor>(a2.jacobian, J_r_q->rightCols(n2), [&](const Motor<T>& dM) {
+        return Multivector<T, blades>(commutator(Y1, d2(dM)));
+      });
+    }
+    residual_detail::write_value(r, Multivector<T, blades>(commutator(Y1, Y2)));
+  }
+
+ private:
+  Multivector<T, First> line1_;
+  Multivector<T, Second> line2_;
+};
+
+template <class T, int N1, int N2, Mask First, Mask Second>
+LineAlignmentResidual(SharedWorkspace<T, N1, N2>,
+                      const Multivector<T, First>&,
+                      const Multivector<T, Second>&)
+    -> LineAlignmentResidual<T, N1, N2, First, Second>;
+
+}  // namespace conga::cdts

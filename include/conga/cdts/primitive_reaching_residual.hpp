@@ -1,0 +1,67 @@
+#pragma once
+/// Reaching a primitive with a moved primitive (paper eq. 16): E = X_d ∧ (M X M̃) for
+/// M = M_r, M_a (or an arm's M_k — e.g. Π ∧ X_k, the "individual" reaching of Fig. 2).
+///
+/// With X a point (e0 for the frame origin) and X_d a line, circle, plane or sphere in OPNS form,
+/// E = 0 exactly when the moved point lies on X_d. Rows: the blades of X_d ∧ Y (`blades`), e.g.
+/// 1 row (e1230∞) for a plane or a sphere and a point, 5 rows (grade 4) for a circle or a line and
+/// a point. Jacobian: X_d ∧ ∂Y/∂q_j with ∂Y = 2⟨∂M X M̃⟩ (one product each, fused per column).
+#include "conga/cdts/residual.hpp"
+
+namespace conga::cdts {
+
+template <class T, int N1, int N2, Mask Target, Mask Moved = masks::point>
+class PrimitiveReachingResidual
+    : public Residual<PrimitiveReachingResidual<T, N1, N2, Target, Moved>, T, N1, N2> {
+  using Base = Residual<PrimitiveReachingResidual<T, N1, N2, Target, Moved>, T, N1, N2>;
+  using Differential = SandwichDifferential<T, masks::motor, Moved>;
+
+ public:
+  using Workspace = typename Base::Workspace;
+  static constexpr Mask blades =
+      product_mask_v<ProductKind::outer, Target, Differential::result_mask>;
+  static constexpr int rows_at_compile_time = mask_size(blades);
+  static_assert(rows_at_compile_time > 0, "X_d ∧ (M X M̃) is identically zero for these types");
+
+  /// `target` = X_d (world frame for Motion::arm1/arm2/absolute; frame 2 for Motion::relative),
+  /// `moved` = X in the moving frame (default: its origin e0).
+  PrimitiveReachingResidual(SharedWorkspace<T, N1, N2> workspace,
+                            Motion motion,
+                            const Multivector<T, Target>& target,
+                            const Multivector<T, Moved>& moved,
+                            Chart absolute_chart = Chart::decoupled)
+      : Base(std::move(workspace)),
+        motion_(motion),
+        target_(target),
+        moved_(moved),
+        absolute_chart_(absolute_chart) {}
+
+  template <class R, class J>
+  void evaluate(Workspace& ws, R&& r, J* J_r_q) const {
+    if (J_r_q != nullptr) {
+      const auto& J_m_q = ws.motor_jacobian(motion_, absolute_chart_);
+      const Differential differential(ws.motor(motion_, absolute_chart_), moved_);
+      const Multivector<T, Target>& target = target_;
+      map_columns<T, masks::motor>(J_m_q, *J_r_q, [&](const Motor<T>& dM) {
+        return Multivector<T, blades>(target ^ differential(dM));
+      });
+    }
+    const Multivector<T, blades> E = target_ ^ apply(ws.motor(motion_, absolute_chart_), moved_);
+    residual_detail::write_value(r, E);
+  }
+
+ private:
+  Motion motion_;
+  Multivector<T, Target> target_;
+  Multivector<T, Moved> moved_;
+  Chart absolute_chart_;
+};
+
+template <class T, int N1, int N2, Mask Target, Mask Moved, class... Rest>
+PrimitiveReachingResidual(SharedWorkspace<T, N1, N2>,
+                          Motion,
+                          const Multivector<T, Target>&,
+                          const Multivector<T, Moved>&,
+                          Rest...) -> PrimitiveReachingResidual<T, N1, N2, Target, Moved>;
+
+}  // namespace conga::cdts
