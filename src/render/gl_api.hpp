@@ -60,6 +60,7 @@ namespace conga::render::detail {
   X(PFNGLUNIFORMMATRIX3FVPROC, UniformMatrix3fv, "glUniformMatrix3fv")                      \
   X(PFNGLUNIFORM4FVPROC, Uniform4fv, "glUniform4fv")                                        \
   X(PFNGLUNIFORM3FVPROC, Uniform3fv, "glUniform3fv")                                        \
+  X(PFNGLUNIFORM1FPROC, Uniform1f, "glUniform1f")                                           \
   X(PFNGLGENVERTEXARRAYSPROC, GenVertexArrays, "glGenVertexArrays")                         \
   X(PFNGLDELETEVERTEXARRAYSPROC, DeleteVertexArrays, "glDeleteVertexArrays")                \
   X(PFNGLBINDVERTEXARRAYPROC, BindVertexArray, "glBindVertexArray")                         \

@@ -45,6 +45,28 @@ MeshData make_sphere(int slices, int stacks) {
   return mesh;
 }
 
+MeshData make_capsule(int slices) {
+  MeshData mesh;
+  const int stacks = slices / 2;
+  // Rows from the south pole up, as the sphere, with the equator row present twice: once in the
+  // lower half (flag 0) and once in the upper (flag 1).
+  for (int row = 0; row <= stacks + 1; ++row) {
+    const bool upper = row > stacks / 2;
+    const int i = upper ? row - 1 : row;
+    const double polar = std::numbers::pi * (1.0 - static_cast<double>(i) / stacks);
+    for (int j = 0; j <= slices; ++j) {
+      const double azimuth = two_pi * j / slices;
+      const double x = std::sin(polar) * std::cos(azimuth);
+      const double y = std::sin(polar) * std::sin(azimuth);
+      const double z = std::cos(polar);
+      vertex(mesh, x, y, z, x, y, z);
+      mesh.end_flags.push_back(upper ? 1.0f : 0.0f);
+    }
+  }
+  grid(mesh, 0, stacks + 1, slices);
+  return mesh;
+}
+
 MeshData make_cylinder(int slices) {
   MeshData mesh;
   for (int i = 0; i <= 1; ++i) {

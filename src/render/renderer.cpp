@@ -4,7 +4,9 @@
 #include <cmath>
 #include <cstdint>
 #include <iostream>
+#include <iterator>
 #include <map>
+#include <numbers>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -26,14 +28,17 @@ namespace {
 constexpr const char* vertex_shader_source = R"(#version 330 core
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
+layout(location = 2) in float a_end;  // capsules: 1 on the upper hemisphere (0 when absent)
 uniform mat4 u_model_view;
 uniform mat4 u_projection;
 uniform mat3 u_normal_matrix;
+uniform float u_capsule_length;  // segment length over radius; 0 for every other shape
 out vec3 v_position;
 out vec3 v_normal;
 invariant gl_Position;
 void main() {
-  vec4 p = u_model_view * vec4(a_position, 1.0);
+  vec3 local = a_position + vec3(0.0, 0.0, a_end * u_capsule_length);
+  vec4 p = u_model_view * vec4(local, 1.0);
   v_position = p.xyz;
   v_normal = u_normal_matrix * a_normal;
   gl_Position = u_projection * p;
@@ -64,6 +69,7 @@ struct GpuMesh {
   GLuint vertex_array = 0;
   GLuint vertex_buffer = 0;
   GLuint index_buffer = 0;
+  GLuint flag_buffer = 0;
   GLsizei index_count = 0;
 };
 
@@ -83,9 +89,12 @@ struct Renderer::Impl {
   GLint u_projection = -1;
   GLint u_normal_matrix = -1;
   GLint u_color = -1;
+  GLint u_capsule_length = -1;
 
-  GpuMesh sphere;
-  GpuMesh cylinder;
+  // Spheres and cylinders at several tessellations, chosen per shape from its size on screen.
+  std::map<int, GpuMesh> spheres;    ///< by number of slices
+  std::map<int, GpuMesh> cylinders;  ///< by number of slices
+  std::map<int, GpuMesh> capsules;   ///< by number of slices
   GpuMesh box;
   GpuMesh square;
   std::map<int, GpuMesh> tori;  ///< by tube ratio in thousandths
@@ -98,6 +107,7 @@ struct Renderer::Impl {
   GLuint draw_depth = 0;
   GLuint resolve_framebuffer = 0;
   GLuint resolve_color = 0;
+  double pixels_per_unit_at_unit_depth = 1.0;  ///< of the frame being drawn
 
   explicit Impl(const RendererOptions& renderer_options) : options(renderer_options) {
     context = create_context(options.backend);
@@ -114,8 +124,6 @@ struct Renderer::Impl {
                 << "x MSAA\n";
     }
     build_program();
-    sphere = upload(detail::make_sphere(32, 16));
-    cylinder = upload(detail::make_cylinder(32));
     box = upload(detail::make_box());
     square = upload(detail::make_square());
     detail::check_gl(gl, "renderer set-up");
@@ -128,8 +136,10 @@ struct Renderer::Impl {
       return;  // the context goes away with its objects
     }
     destroy_framebuffers();
-    for (GpuMesh* mesh : {&sphere, &cylinder, &box, &square}) destroy(*mesh);
-    for (auto& [key, mesh] : tori) destroy(mesh);
+    for (GpuMesh* mesh : {&box, &square}) destroy(*mesh);
+    for (auto* cache : {&spheres, &cylinders, &capsules, &tori}) {
+      for (auto& [key, mesh] : *cache) destroy(mesh);
+    }
     if (program != 0) gl.DeleteProgram(program);
   }
 
@@ -168,6 +178,7 @@ struct Renderer::Impl {
     u_projection = gl.GetUniformLocation(program, "u_projection");
     u_normal_matrix = gl.GetUniformLocation(program, "u_normal_matrix");
     u_color = gl.GetUniformLocation(program, "u_color");
+    u_capsule_length = gl.GetUniformLocation(program, "u_capsule_length");
   }
 
   GpuMesh upload(const detail::MeshData& data) {
@@ -189,6 +200,14 @@ struct Renderer::Impl {
                            reinterpret_cast<const void*>(3 * sizeof(float)));
     gl.EnableVertexAttribArray(0);
     gl.EnableVertexAttribArray(1);
+    if (!data.end_flags.empty()) {
+      gl.GenBuffers(1, &mesh.flag_buffer);
+      gl.BindBuffer(GL_ARRAY_BUFFER, mesh.flag_buffer);
+      gl.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(data.end_flags.size() * sizeof(float)),
+                    data.end_flags.data(), GL_STATIC_DRAW);
+      gl.VertexAttribPointer(2, 1, GL_FLOAT, GL_FALSE, sizeof(float), nullptr);
+      gl.EnableVertexAttribArray(2);
+    }
     gl.BindVertexArray(0);
     mesh.index_count = static_cast<GLsizei>(data.indices.size());
     return mesh;
@@ -198,28 +217,58 @@ struct Renderer::Impl {
     if (mesh.vertex_array != 0) gl.DeleteVertexArrays(1, &mesh.vertex_array);
     if (mesh.vertex_buffer != 0) gl.DeleteBuffers(1, &mesh.vertex_buffer);
     if (mesh.index_buffer != 0) gl.DeleteBuffers(1, &mesh.index_buffer);
+    if (mesh.flag_buffer != 0) gl.DeleteBuffers(1, &mesh.flag_buffer);
     mesh = {};
   }
 
-  const GpuMesh& mesh_for(const Shape& shape) {
+  // The fewest slices (from a fixed ladder) whose polygon stays within 0.2 px of the true circle
+  // of a radius of `radius_pixels`: llvmpipe's cost is per triangle, and a 32-slice sphere for a
+  // capsule 10 px across would spend most of a frame on invisible facets.
+  static int slices_for(double radius_pixels) {
+    constexpr int ladder[] = {8, 12, 16, 24, 32, 48, 64};
+    for (int slices : ladder) {
+      if (radius_pixels * (1.0 - std::cos(std::numbers::pi / slices)) <= 0.2) return slices;
+    }
+    return ladder[std::size(ladder) - 1];
+  }
+
+  GpuMesh& cached(std::map<int, GpuMesh>& cache, int key, auto&& make) {
+    auto found = cache.find(key);
+    if (found == cache.end()) found = cache.emplace(key, upload(make())).first;
+    return found->second;
+  }
+
+  const GpuMesh& mesh_for(const Shape& shape, const Eigen::Matrix4d& model_view) {
     switch (shape.kind) {
-      case ShapeKind::sphere:
-        return sphere;
-      case ShapeKind::cylinder:
-        return cylinder;
       case ShapeKind::box:
         return box;
       case ShapeKind::square:
         return square;
+      case ShapeKind::sphere:
+      case ShapeKind::cylinder:
+      case ShapeKind::capsule: {
+        // Radius in pixels at the nearest end of the shape (eye looks along −z).
+        const double radius = model_view.block<3, 1>(0, 0).norm();
+        double depth = -model_view(2, 3);
+        if (shape.kind == ShapeKind::cylinder) depth = std::min(depth, depth - model_view(2, 2));
+        if (shape.kind == ShapeKind::capsule) {
+          depth = std::min(depth, depth - model_view(2, 2) * shape.length_ratio);
+        }
+        depth = std::max(depth - radius, 1e-3);
+        const int slices = slices_for(radius * pixels_per_unit_at_unit_depth / depth);
+        if (shape.kind == ShapeKind::sphere) {
+          return cached(spheres, slices, [&] { return detail::make_sphere(slices, slices / 2); });
+        }
+        if (shape.kind == ShapeKind::capsule) {
+          return cached(capsules, slices, [&] { return detail::make_capsule(slices); });
+        }
+        return cached(cylinders, slices, [&] { return detail::make_cylinder(slices); });
+      }
       case ShapeKind::torus:
         break;
     }
     const int key = std::clamp(static_cast<int>(std::lround(shape.tube_ratio * 1000.0)), 1, 500);
-    auto found = tori.find(key);
-    if (found == tori.end()) {
-      found = tori.emplace(key, upload(detail::make_torus(key / 1000.0, 96, 16))).first;
-    }
-    return found->second;
+    return cached(tori, key, [&] { return detail::make_torus(key / 1000.0, 96, 16); });
   }
 
   void destroy_framebuffers() {
@@ -292,7 +341,9 @@ struct Renderer::Impl {
     gl.UniformMatrix4fv(u_model_view, 1, GL_FALSE, model_view_f.data());
     gl.UniformMatrix3fv(u_normal_matrix, 1, GL_FALSE, normal_matrix.data());
     gl.Uniform4fv(u_color, 1, color);
-    const GpuMesh& mesh = mesh_for(shape);
+    gl.Uniform1f(u_capsule_length,
+                 shape.kind == ShapeKind::capsule ? static_cast<float>(shape.length_ratio) : 0.0f);
+    const GpuMesh& mesh = mesh_for(shape, model_view);
     gl.BindVertexArray(mesh.vertex_array);
     gl.DrawElements(GL_TRIANGLES, mesh.index_count, GL_UNSIGNED_INT, nullptr);
   }
@@ -301,6 +352,8 @@ struct Renderer::Impl {
     context->make_current();
     ensure_framebuffers(width, height);
     const Eigen::Matrix4d view = camera.view_matrix();
+    pixels_per_unit_at_unit_depth =
+        0.5 * height / std::tan(0.5 * camera.vertical_fov_deg * std::numbers::pi / 180.0);
     const Eigen::Matrix4f projection =
         camera.projection_matrix(static_cast<double>(width) / height).cast<float>();
 

@@ -59,7 +59,20 @@ void Scene::push_sphere(std::size_t object,
   shapes_.push_back(
       {ShapeKind::sphere,
        placement(Eigen::Matrix3d::Identity(), center, Eigen::Vector3d::Constant(radius)), color,
-       0.0, object});
+       0.0, 0.0, object});
+}
+
+void Scene::push_capsule(std::size_t object,
+                         const Eigen::Vector3d& p1,
+                         const Eigen::Vector3d& p2,
+                         double radius,
+                         Color color) {
+  const Eigen::Vector3d axis = p2 - p1;
+  const double length = axis.norm();
+  const Eigen::Matrix3d rotation =
+      length > 0.0 ? rotation_z_to(axis / length) : Eigen::Matrix3d::Identity();
+  shapes_.push_back({ShapeKind::capsule, placement(rotation, p1, Eigen::Vector3d::Constant(radius)),
+                     color, 0.0, length / radius, object});
 }
 
 void Scene::push_cylinder(std::size_t object,
@@ -73,7 +86,7 @@ void Scene::push_cylinder(std::size_t object,
   shapes_.push_back(
       {ShapeKind::cylinder,
        placement(rotation_z_to(axis / length), from, Eigen::Vector3d(radius, radius, length)),
-       color, 0.0, object});
+       color, 0.0, 0.0, object});
 }
 
 void Scene::add_box(const Eigen::Isometry3d& pose, const Eigen::Vector3d& size, Color color) {
@@ -82,8 +95,8 @@ void Scene::add_box(const Eigen::Isometry3d& pose, const Eigen::Vector3d& size, 
     return;
   }
   const std::size_t object = begin_object();
-  shapes_.push_back(
-      {ShapeKind::box, placement(pose.linear(), pose.translation(), size), color, 0.0, object});
+  shapes_.push_back({ShapeKind::box, placement(pose.linear(), pose.translation(), size), color, 0.0,
+                     0.0, object});
 }
 
 void Scene::add_table(const Eigen::Vector3d& center, const Eigen::Vector3d& size, Color color) {
@@ -105,10 +118,7 @@ void Scene::add_capsule(const Eigen::Vector3d& p1,
          std::to_string(radius) + " not finite and positive; capsule skipped");
     return;
   }
-  const std::size_t object = begin_object();
-  push_sphere(object, p1, radius, color);
-  push_sphere(object, p2, radius, color);
-  push_cylinder(object, p1, p2, radius, color);
+  push_capsule(begin_object(), p1, p2, radius, color);
 }
 
 void Scene::add_robot(const std::vector<RobotLink>& links, const RobotStyle& style) {
@@ -130,11 +140,7 @@ void Scene::add_robot(const std::vector<RobotLink>& links, const RobotStyle& sty
   const std::size_t object = begin_object();
   for (const RobotLink& link : links) {
     for (const Capsule& c : link.capsules) {
-      const Eigen::Vector3d p1 = link.pose * c.p1;
-      const Eigen::Vector3d p2 = link.pose * c.p2;
-      push_sphere(object, p1, c.radius, style.color);
-      push_sphere(object, p2, c.radius, style.color);
-      push_cylinder(object, p1, p2, c.radius, style.color);
+      push_capsule(object, link.pose * c.p1, link.pose * c.p2, c.radius, style.color);
     }
   }
 }
@@ -184,7 +190,7 @@ void Scene::add_circle(const Eigen::Vector3d& center,
   shapes_.push_back(
       {ShapeKind::torus,
        placement(rotation_z_to(normal.normalized()), center, Eigen::Vector3d::Constant(radius)),
-       color, ratio, begin_object()});
+       color, ratio, 0.0, begin_object()});
 }
 
 void Scene::add_plane(const Eigen::Vector3d& normal,
@@ -204,7 +210,7 @@ void Scene::add_plane(const Eigen::Vector3d& normal,
   const double h = sizes_.plane_half_size;
   const std::size_t object = begin_object();
   shapes_.push_back({ShapeKind::square, placement(rotation, center, Eigen::Vector3d(h, h, 1.0)),
-                     color, 0.0, object});
+                     color, 0.0, 0.0, object});
   // Opaque edges so the plane reads as a plane even where the fill is faint.
   const Color edge = color.with_alpha(1.0f);
   const Eigen::Vector3d u = rotation.col(0) * h;
@@ -213,8 +219,7 @@ void Scene::add_plane(const Eigen::Vector3d& normal,
                                       center - u + v};
   const std::size_t edge_object = begin_object();
   for (int i = 0; i < 4; ++i) {
-    push_cylinder(edge_object, corners[i], corners[(i + 1) % 4], sizes_.plane_edge_radius, edge);
-    push_sphere(edge_object, corners[i], sizes_.plane_edge_radius, edge);
+    push_capsule(edge_object, corners[i], corners[(i + 1) % 4], sizes_.plane_edge_radius, edge);
   }
 }
 
@@ -239,8 +244,7 @@ void Scene::add_frame(const Eigen::Isometry3d& pose, double length) {
   const Color axis_colors[3] = {colors::axis_x, colors::axis_y, colors::axis_z};
   for (int axis = 0; axis < 3; ++axis) {
     const Eigen::Vector3d tip = origin + length * pose.linear().col(axis);
-    push_cylinder(object, origin, tip, sizes_.frame_axis_radius, axis_colors[axis]);
-    push_sphere(object, tip, sizes_.frame_axis_radius, axis_colors[axis]);
+    push_capsule(object, origin, tip, sizes_.frame_axis_radius, axis_colors[axis]);
   }
   push_sphere(object, origin, 1.5 * sizes_.frame_axis_radius, Color{0.9f, 0.9f, 0.9f, 1.0f});
 }

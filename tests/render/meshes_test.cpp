@@ -4,13 +4,19 @@
 #include "../../src/render/meshes.hpp"
 
 #include <gtest/gtest.h>
+#include <algorithm>
+
 #include <Eigen/Geometry>
 
 namespace conga::render::detail {
 namespace {
 
+// Capsule meshes are checked with their upper half moved up by this (segment length / radius).
+constexpr double capsule_length = 2.5;
+
 Eigen::Vector3d position(const MeshData& mesh, std::uint32_t i) {
-  return {mesh.vertices[6 * i], mesh.vertices[6 * i + 1], mesh.vertices[6 * i + 2]};
+  const double lift = mesh.end_flags.empty() ? 0.0 : capsule_length * mesh.end_flags[i];
+  return {mesh.vertices[6 * i], mesh.vertices[6 * i + 1], mesh.vertices[6 * i + 2] + lift};
 }
 Eigen::Vector3d normal(const MeshData& mesh, std::uint32_t i) {
   return {mesh.vertices[6 * i + 3], mesh.vertices[6 * i + 4], mesh.vertices[6 * i + 5]};
@@ -44,6 +50,10 @@ TEST(Meshes, AllUnitShapesWindOutwards) {
   expect_outward(make_torus(0.05, 96, 16), "thin torus");
   expect_outward(make_torus(0.5, 24, 12), "fat torus");
   expect_outward(make_square(), "square");
+  for (int slices : {8, 12, 16, 24, 32, 48, 64}) {
+    expect_outward(make_capsule(slices), "capsule");
+    expect_outward(make_sphere(slices, slices / 2), "sphere");
+  }
 }
 
 TEST(Meshes, UnitShapesHaveTheDocumentedExtent) {
@@ -60,6 +70,14 @@ TEST(Meshes, UnitShapesHaveTheDocumentedExtent) {
   const MeshData box = make_box();
   for (std::uint32_t i = 0; i < box.vertices.size() / 6; ++i) {
     ASSERT_NEAR(position(box, i).cwiseAbs().maxCoeff(), 0.5, 1e-7);
+  }
+  const MeshData capsule = make_capsule(16);
+  ASSERT_EQ(capsule.end_flags.size(), capsule.vertices.size() / 6);
+  for (std::uint32_t i = 0; i < capsule.vertices.size() / 6; ++i) {
+    // Every point is at distance 1 from the segment (0, 0, 0)–(0, 0, capsule_length).
+    const Eigen::Vector3d p = position(capsule, i);
+    const Eigen::Vector3d foot(0.0, 0.0, std::clamp(p.z(), 0.0, capsule_length));
+    ASSERT_NEAR((p - foot).norm(), 1.0, 1e-6) << i;
   }
   const MeshData torus = make_torus(0.1, 48, 12);
   for (std::uint32_t i = 0; i < torus.vertices.size() / 6; ++i) {

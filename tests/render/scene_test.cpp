@@ -27,18 +27,22 @@ TEST(Scene, TableIsOneBoxOfTheRigSize) {
   EXPECT_TRUE(scene.warnings().empty());
 }
 
-TEST(Scene, CapsuleIsTwoSpheresAndACylinderAlongTheSegment) {
+TEST(Scene, CapsuleIsOneShapeAlongTheSegment) {
   Scene scene;
-  scene.add_capsule({0, 0, 0}, {0, 0.3, 0.4}, 0.05, colors::robot_final);
-  ASSERT_EQ(scene.shapes().size(), 3u);
-  const Shape& cylinder = scene.shapes()[2];
-  EXPECT_EQ(cylinder.kind, ShapeKind::cylinder);
-  // The unit cylinder's z axis maps onto the segment, its radius onto 0.05.
-  const Eigen::Vector3d top = (cylinder.model * Eigen::Vector4d(0, 0, 1, 1)).head<3>();
-  EXPECT_TRUE(top.isApprox(Eigen::Vector3d(0, 0.3, 0.4)));
-  EXPECT_NEAR((cylinder.model.block<3, 1>(0, 0).norm()), 0.05, 1e-12);
-  EXPECT_NEAR((cylinder.model.block<3, 1>(0, 1).norm()), 0.05, 1e-12);
-  EXPECT_EQ(scene.shapes()[0].object, scene.shapes()[2].object);
+  scene.add_capsule({0.1, 0, 0}, {0.1, 0.3, 0.4}, 0.05, colors::robot_final);
+  ASSERT_EQ(scene.shapes().size(), 1u);
+  const Shape& capsule = scene.shapes()[0];
+  EXPECT_EQ(capsule.kind, ShapeKind::capsule);
+  // Radius 1 about (0, 0, 0)–(0, 0, length_ratio), scaled uniformly by the radius.
+  EXPECT_NEAR(capsule.length_ratio, 0.5 / 0.05, 1e-12);
+  const Eigen::Vector3d end =
+      (capsule.model * Eigen::Vector4d(0, 0, capsule.length_ratio, 1)).head<3>();
+  EXPECT_TRUE(end.isApprox(Eigen::Vector3d(0.1, 0.3, 0.4)));
+  for (int axis = 0; axis < 3; ++axis) {
+    EXPECT_NEAR((capsule.model.block<3, 1>(0, axis).norm()), 0.05, 1e-12);
+  }
+  scene.add_capsule({1, 1, 1}, {1, 1, 1}, 0.1);  // a sphere
+  EXPECT_EQ(scene.shapes()[1].length_ratio, 0.0);
 }
 
 TEST(Scene, EachPrimitiveProducesItsShapes) {
@@ -51,12 +55,14 @@ TEST(Scene, EachPrimitiveProducesItsShapes) {
   scene.add_sphere({0, 0, 1}, 0.1);
   scene.add_frame(Eigen::Isometry3d::Identity());
   EXPECT_TRUE(scene.warnings().empty());
-  std::size_t counts[5] = {};
+  std::size_t counts[6] = {};
   for (const Shape& shape : scene.shapes()) ++counts[static_cast<int>(shape.kind)];
-  // spheres: point 1 + pair 2 + plane corners 4 + sphere 1 + frame tips 3 + frame origin 1
-  EXPECT_EQ(counts[static_cast<int>(ShapeKind::sphere)], 12u);
-  // cylinders: pair 1 + line 1 + plane edges 4 + frame axes 3
-  EXPECT_EQ(counts[static_cast<int>(ShapeKind::cylinder)], 9u);
+  // spheres: point 1 + pair 2 + sphere 1 + frame origin 1
+  EXPECT_EQ(counts[static_cast<int>(ShapeKind::sphere)], 5u);
+  // cylinders: pair segment 1 + line 1
+  EXPECT_EQ(counts[static_cast<int>(ShapeKind::cylinder)], 2u);
+  // capsules: plane edges 4 + frame axes 3
+  EXPECT_EQ(counts[static_cast<int>(ShapeKind::capsule)], 7u);
   EXPECT_EQ(counts[static_cast<int>(ShapeKind::torus)], 1u);
   EXPECT_EQ(counts[static_cast<int>(ShapeKind::square)], 1u);
   // Plane and its opaque edges are two objects, so the fill is blended alone.
@@ -111,8 +117,8 @@ TEST(Scene, RobotWithANaNLinkPoseIsSkippedAndNamed) {
   Scene scene;
   scene.add_robot(links, {colors::robot_final, "left arm"});
   const std::size_t shapes_of_one_panda = scene.shapes().size();
-  // 13 capsules, 3 shapes each.
-  EXPECT_EQ(shapes_of_one_panda, 39u);
+  // 13 capsules, one shape each.
+  EXPECT_EQ(shapes_of_one_panda, 13u);
   links[4].pose(1, 3) = nan;
   scene.add_robot(links, {colors::robot_final, "right arm"});
   EXPECT_EQ(scene.shapes().size(), shapes_of_one_panda);

@@ -25,6 +25,7 @@ enum class ShapeKind {
   box,       ///< the cube [−½, ½]³
   torus,     ///< ring radius 1 in the xy plane about z, tube radius Shape::tube_ratio
   square,    ///< [−1, 1]² in the xy plane, normal +z, two-sided
+  capsule,   ///< radius 1 about the segment from the origin to (0, 0, Shape::length_ratio)
 };
 
 /// One unit shape placed in the world. `object` numbers the add_*() call that produced it:
@@ -34,7 +35,9 @@ struct Shape {
   ShapeKind kind = ShapeKind::sphere;
   Eigen::Matrix4d model = Eigen::Matrix4d::Identity();  ///< unit shape → world (may scale)
   Color color;
-  double tube_ratio = 0.0;  ///< torus only: tube radius / ring radius, in (0, 1)
+  double tube_ratio = 0.0;    ///< torus only: tube radius / ring radius, in (0, 1)
+  double length_ratio = 0.0;  ///< capsule only: segment length / radius, ≥ 0 (the model scales
+                              ///< uniformly by the radius)
   std::size_t object = 0;
 };
 
@@ -108,6 +111,11 @@ class Scene {
  private:
   std::size_t begin_object() { return next_object_++; }
   void push_sphere(std::size_t object, const Eigen::Vector3d& center, double radius, Color color);
+  void push_capsule(std::size_t object,
+                    const Eigen::Vector3d& p1,
+                    const Eigen::Vector3d& p2,
+                    double radius,
+                    Color color);
   void push_cylinder(std::size_t object,
                      const Eigen::Vector3d& from,
                      const Eigen::Vector3d& to,
