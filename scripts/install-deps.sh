@@ -26,6 +26,7 @@ packages=(
   libpng-dev        # PNG output of the renderer
   libgtest-dev      # GoogleTest, the unit-test framework
   libgmock-dev      # GoogleMock (matchers used by some tests)
+  nlohmann-json3-dev # JSON reader for tests that compare against reference data (tests only)
   libbenchmark-dev  # Google Benchmark, the only place speed is measured
   liborocos-kdl-dev # Orocos KDL, a peer library timed beside ours in benchmarks
   time              # /usr/bin/time -v for scripts/measure_compile_time.sh

@@ -1,0 +1,17 @@
+<?xml version="1.0"?>
+<!-- A link with negative mass. -->
+<robot name="bad">
+  <link name="base"/>
+  <link name="arm">
+    <inertial>
+      <mass value="-2.5"/>
+      <inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/>
+    </inertial>
+  </link>
+  <joint name="j1" type="revolute">
+    <parent link="base"/>
+    <child link="arm"/>
+    <axis xyz="0 0 1"/>
+    <limit lower="-1" upper="1" velocity="1" effort="1"/>
+  </joint>
+</robot>

@@ -1,0 +1,12 @@
+<?xml version="1.0"?>
+<!-- A revolute joint whose axis is the zero vector. -->
+<robot name="bad">
+  <link name="base"/>
+  <link name="arm"/>
+  <joint name="spin" type="revolute">
+    <parent link="base"/>
+    <child link="arm"/>
+    <axis xyz="0 0 0"/>
+    <limit lower="-1" upper="1" velocity="1" effort="1"/>
+  </joint>
+</robot>
