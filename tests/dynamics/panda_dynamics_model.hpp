@@ -1,17 +1,24 @@
 #pragma once
-/// The Franka Emika Panda as a dynamics::Model, built inside the tests straight from the numbers of
-/// the project's reference sheet (franka_panda.md §1.2 joint origins, §4.1 set A inertials), so
-/// that the dynamics tests do not depend on the kinematics module. Two variants, as in the
-/// Pinocchio oracle: `arm_only` (links 1–7) and `arm_hand` (hand + both fingers at finger q = 0
-/// welded to link 7; docs/math/dynamics.md §7 derives the merge).
+/// The Franka Emika Panda as a dynamics::Model, two ways:
+///  - `panda_dynamics_model<T>(variant)`: from conga's built-in robot, `conga::robots::
+///    franka_panda<T>(flange, variant)`, through `dynamics::model_from_chain` — what the tests use;
+///  - `panda_dynamics_model_from_sheet<T>(variant)`: built here straight from the numbers of the
+///    project's reference sheet (franka_panda.md §1.2 joint origins, §4.1 set A inertials), with
+///    the hand merged by SpatialInertia arithmetic rather than the kinematics module's `combine`.
+///    from_chain_test checks that the two agree, so a slip in either is caught.
+/// Variants as in the Pinocchio oracle: `arm_only` (links 1–7) and `arm_hand` (hand + both
+/// fingers at finger q = 0 welded to link 7; docs/math/dynamics.md §7 derives the merge).
+/// Tool frame: the flange (panda_link8).
 #include <Eigen/Geometry>
 #include <cmath>
 
+#include "conga/dynamics/from_chain.hpp"
 #include "conga/dynamics/model.hpp"
+#include "conga/robots/franka_panda.hpp"
 
 namespace conga::test {
 
-enum class PandaVariant { arm_only, arm_hand };
+using PandaVariant = conga::robots::PandaVariant;
 
 template <class T>
 dynamics::Matrix3<T> rotation_rpy(double roll, double pitch, double yaw) {
@@ -48,7 +55,7 @@ inline dynamics::SpatialInertia<double> panda_hand_in_link7() {
 }
 
 template <class T>
-dynamics::Model<T, 7> panda_dynamics_model(PandaVariant variant = PandaVariant::arm_hand) {
+dynamics::Model<T, 7> panda_dynamics_model_from_sheet(PandaVariant variant = PandaVariant::arm_hand) {
   using dynamics::Body;
   const double h = M_PI / 2;
   struct Origin {
@@ -90,6 +97,12 @@ dynamics::Model<T, 7> panda_dynamics_model(PandaVariant variant = PandaVariant::
   // Tool = flange (panda_link8); the tests that need another frame set their own.
   model.set_tool(dynamics::Matrix3<T>::Identity(), dynamics::Vector3<T>(T(0), T(0), T(0.107)));
   return model;
+}
+
+template <class T>
+dynamics::Model<T, 7> panda_dynamics_model(PandaVariant variant = PandaVariant::arm_hand) {
+  return dynamics::model_from_chain(
+      conga::robots::franka_panda<T>(conga::robots::PandaEndEffector::flange, variant));
 }
 
 }  // namespace conga::test
