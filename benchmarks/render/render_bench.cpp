@@ -8,7 +8,7 @@
 #include <memory>
 
 #include "conga/render.hpp"
-#include "render/panda_dh.hpp"
+#include "conga/robots.hpp"
 
 namespace {
 
@@ -27,13 +27,22 @@ Renderer& renderer(int samples) {
   return *slot;
 }
 
+const conga::robots::DualArmRig<double, 7, 7>& rig() {
+  static const auto instance = conga::robots::dual_panda_rig();
+  return instance;
+}
+
+// The second configuration of the golden images (tests/render/panda_dh.hpp).
+Eigen::Matrix<double, 7, 1> q1() {
+  return (Eigen::Matrix<double, 7, 1>() << 0.45, 0.15, -0.2, -1.9, 0.3, 2.0, 0.4).finished();
+}
+Eigen::Matrix<double, 7, 1> q2() {
+  return (Eigen::Matrix<double, 7, 1>() << -0.5, -0.35, 0.25, -2.4, -0.2, 2.3, 1.2).finished();
+}
+
 Scene dual_arm_scene() {
   Scene scene;
-  scene.add_table();
-  scene.add_robot(test::panda_links(test::rig_base1, test::arm1_config_b),
-                  {colors::robot_orange, "arm1"});
-  scene.add_robot(test::panda_links(test::rig_base2, test::arm2_config_b),
-                  {colors::robot_cooperative, "arm2"});
+  add_rig(scene, rig(), q1(), q2());
   return scene;
 }
 
@@ -48,8 +57,8 @@ void BM_DualArmFrame(benchmark::State& state) {
     Image image = r.render(scene, camera, width, height);
     benchmark::DoNotOptimize(image.rgba.data());
   }
-  state.counters["fps"] = benchmark::Counter(static_cast<double>(state.iterations()),
-                                             benchmark::Counter::kIsRate);
+  state.counters["fps"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_DualArmFrame)
     ->ArgNames({"w", "h", "msaa"})
@@ -64,10 +73,10 @@ BENCHMARK(BM_DualArmFrame)
 void BM_OverlayFrame(benchmark::State& state) {
   Renderer& r = renderer(4);
   Scene scene = dual_arm_scene();
-  scene.add_robot(test::panda_links(test::rig_base1, test::panda_home),
-                  {colors::robot_initial, "arm1 initial"});
-  scene.add_robot(test::panda_links(test::rig_base2, test::panda_home),
-                  {colors::robot_initial, "arm2 initial"});
+  add_robot(scene, rig().arm1, conga::robots::franka_panda_home(),
+            {colors::robot_initial, "arm1 initial"});
+  add_robot(scene, rig().arm2, conga::robots::franka_panda_home(),
+            {colors::robot_initial, "arm2 initial"});
   const Camera camera = Camera::preset(CameraPreset::three_quarter);
   for (auto _ : state) {
     Image image = r.render(scene, camera, 320, 240);
@@ -76,7 +85,8 @@ void BM_OverlayFrame(benchmark::State& state) {
 }
 BENCHMARK(BM_OverlayFrame)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-// Scene assembly alone (CPU): what changes per frame of an animation.
+// Scene assembly alone (CPU: forward kinematics of both arms and the shape list): what changes
+// per frame of an animation.
 void BM_DualArmSceneBuild(benchmark::State& state) {
   for (auto _ : state) {
     Scene scene = dual_arm_scene();

@@ -4,6 +4,7 @@
 /// and geometric primitives, PNG output and golden-image comparison.
 
 #include "conga/render/camera.hpp"
+#include "conga/render/chain_robot.hpp"
 #include "conga/render/color.hpp"
 #include "conga/render/compare.hpp"
 #include "conga/render/context.hpp"
@@ -11,5 +12,6 @@
 #include "conga/render/image.hpp"
 #include "conga/render/panda_geometry.hpp"
 #include "conga/render/renderer.hpp"
+#include "conga/render/rig.hpp"
 #include "conga/render/robot.hpp"
 #include "conga/render/scene.hpp"

@@ -33,7 +33,8 @@ add_library(conga_render
     meshes.cpp
     panda_geometry.cpp
     renderer.cpp
-    scene.cpp)
+    scene.cpp
+    scene_algebra.cpp)
 add_library(conga::render ALIAS conga_render)
 set_target_properties(conga_render PROPERTIES EXPORT_NAME render POSITION_INDEPENDENT_CODE ON)
 target_link_libraries(conga_render PUBLIC conga::conga)

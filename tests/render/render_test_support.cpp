@@ -77,11 +77,18 @@ ImageComparison compare_with_golden(const std::string& name, const Image& actual
          << "\n  (re-baseline with CONGA_UPDATE_GOLDEN=1 only if the change is intended)";
 }
 
+Eigen::Matrix<double, 7, 1> to_eigen(const JointVector& q) {
+  return Eigen::Map<const Eigen::Matrix<double, 7, 1>>(q.data());
+}
+
+const robots::DualArmRig<double, 7, 7>& rig() {
+  static const robots::DualArmRig<double, 7, 7> instance = robots::dual_panda_rig();
+  return instance;
+}
+
 Scene dual_arm_scene(const JointVector& q1, const JointVector& q2) {
   Scene scene;
-  scene.add_table();
-  scene.add_robot(panda_links(rig_base1, q1), {arm1_color, "arm1"});
-  scene.add_robot(panda_links(rig_base2, q2), {arm2_color, "arm2"});
+  add_rig(scene, rig(), to_eigen(q1), to_eigen(q2), {arm1_color, "arm1"}, {arm2_color, "arm2"});
   return scene;
 }
 

@@ -36,7 +36,15 @@ ImageComparison compare_with_golden(const std::string& name, const Image& actual
 inline constexpr Color arm1_color = colors::robot_orange;
 inline constexpr Color arm2_color = colors::robot_cooperative;
 
-/// Table plus two Pandas on the rig of franka_panda.md §6, arm 1 orange, arm 2 blue.
+/// Joint vector as the kinematics module takes it.
+Eigen::Matrix<double, 7, 1> to_eigen(const JointVector& q);
+
+/// The dual-Panda rig of the kinematics module (conga::robots::dual_panda_rig), built once.
+const robots::DualArmRig<double, 7, 7>& rig();
+
+/// Table plus two Pandas on the rig (franka_panda.md §6), arm 1 orange, arm 2 blue, drawn from the
+/// kinematics module's chains. The pixel-free tests compute their expectations with the
+/// independent DH model of panda_dh.hpp instead.
 Scene dual_arm_scene(const JointVector& q1, const JointVector& q2);
 /// The rig camera of the paper-like figures.
 Camera rig_camera();

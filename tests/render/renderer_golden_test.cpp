@@ -2,6 +2,7 @@
 // picture changes beyond the tolerance of compare.hpp; CONGA_UPDATE_GOLDEN=1 re-baselines.
 #include <gtest/gtest.h>
 
+#include "conga/algebra.hpp"
 #include "render_test_support.hpp"
 
 namespace conga::render {
@@ -74,8 +75,8 @@ TEST(RendererGolden, Frame) {
 
 TEST(RendererGolden, OnePandaAtHome) {
   Scene scene;
-  scene.add_robot(test::panda_links(Eigen::Isometry3d::Identity(), test::panda_home),
-                  {colors::robot_final, "panda"});
+  add_robot(scene, robots::franka_panda(), robots::franka_panda_home(),
+            {colors::robot_final, "panda"});
   const Camera camera = Camera::look_at({1.6, -1.1, 0.9}, {0.15, 0.0, 0.42});
   EXPECT_TRUE(test::matches_golden("panda_home", render_golden_size(scene, camera)));
 }
@@ -96,17 +97,14 @@ TEST(RendererGolden, DualArmConfigurationB) {
 // The paper's overlay (Fig. 3): initial configurations white and translucent, final grey, and
 // the target point in red.
 TEST(RendererGolden, OverlayInitialAndFinal) {
+  const auto& rig = test::rig();
+  const Eigen::Matrix<double, 7, 1> q1_final = test::to_eigen(test::arm1_config_b);
   Scene scene;
-  scene.add_table();
-  scene.add_robot(test::panda_links(test::rig_base1, test::arm1_config_b),
-                  {colors::robot_final, "arm1 final"});
-  scene.add_robot(test::panda_links(test::rig_base2, test::arm2_config_b),
-                  {colors::robot_final, "arm2 final"});
-  scene.add_robot(test::panda_links(test::rig_base1, test::panda_home),
-                  {colors::robot_initial, "arm1 initial"});
-  scene.add_robot(test::panda_links(test::rig_base2, test::panda_home),
-                  {colors::robot_initial, "arm2 initial"});
-  scene.add_point(test::panda_poses(test::rig_base1, test::arm1_config_b).tcp.translation());
+  add_rig(scene, rig, q1_final, test::to_eigen(test::arm2_config_b),
+          {colors::robot_final, "arm1 final"}, {colors::robot_final, "arm2 final"});
+  add_robot(scene, rig.arm1, robots::franka_panda_home(), {colors::robot_initial, "arm1 initial"});
+  add_robot(scene, rig.arm2, robots::franka_panda_home(), {colors::robot_initial, "arm2 initial"});
+  scene.add(Point<double>(apply(rig.arm1.end_effector(q1_final), point(0.0, 0.0, 0.0))));
   EXPECT_TRUE(test::matches_golden("overlay", render_golden_size(scene, test::rig_camera())));
 }
 

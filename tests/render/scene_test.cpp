@@ -4,6 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include "conga/algebra.hpp"
+#include "conga/algebra/eigen.hpp"
+
 #include "panda_dh.hpp"
 
 namespace conga::render {
@@ -134,6 +137,99 @@ TEST(Scene, RobotWithANaNJointIsSkipped) {
   scene.add_robot(test::panda_links(test::rig_base1, q), {});
   EXPECT_TRUE(scene.shapes().empty());
   EXPECT_EQ(scene.warnings().size(), 1u);
+}
+
+// ---- the algebra overloads draw what the Eigen interface draws for the same parameters ----
+
+void expect_same_shapes(const Scene& a, const Scene& b, const char* what) {
+  EXPECT_TRUE(a.warnings().empty())
+      << what << ": " << (a.warnings().empty() ? "" : a.warnings()[0]);
+  ASSERT_EQ(a.shapes().size(), b.shapes().size()) << what;
+  for (std::size_t i = 0; i < a.shapes().size(); ++i) {
+    EXPECT_EQ(a.shapes()[i].kind, b.shapes()[i].kind) << what << " shape " << i;
+    EXPECT_LT((a.shapes()[i].model - b.shapes()[i].model).cwiseAbs().maxCoeff(), 1e-12)
+        << what << " shape " << i;
+    EXPECT_NEAR(a.shapes()[i].tube_ratio, b.shapes()[i].tube_ratio, 1e-12) << what;
+  }
+}
+
+TEST(SceneAlgebra, PointAndPointPair) {
+  Scene from_algebra, from_eigen;
+  from_algebra.add(point(0.1, -0.2, 1.1));
+  from_eigen.add_point({0.1, -0.2, 1.1});
+  expect_same_shapes(from_algebra, from_eigen, "point");
+
+  Scene pair_algebra, pair_eigen;
+  pair_algebra.add(point_pair(point(0.0, 0.0, 1.0), point(0.3, 0.1, 1.2)));
+  pair_eigen.add_point_pair({0.0, 0.0, 1.0}, {0.3, 0.1, 1.2});
+  expect_same_shapes(pair_algebra, pair_eigen, "point pair");
+}
+
+TEST(SceneAlgebra, LineThroughTheFootOfTheAnchor) {
+  const Line<double> L = line(std::array<double, 3>{0.0, 0.2, 1.0}, std::array<double, 3>{2, 0, 0});
+  Scene from_algebra, from_eigen;
+  from_algebra.add(L, colors::line, Eigen::Vector3d(0.4, 0.0, 0.0));
+  from_eigen.add_line({0.4, 0.2, 1.0}, {1.0, 0.0, 0.0});
+  expect_same_shapes(from_algebra, from_eigen, "line");
+}
+
+TEST(SceneAlgebra, CirclePlaneSphere) {
+  const Eigen::Vector3d normal = Eigen::Vector3d(0.3, 0.2, 1.0).normalized();
+  Scene circle_algebra, circle_eigen;
+  circle_algebra.add(circle(std::array<double, 3>{0.1, 0.0, 1.2},
+                            std::array<double, 3>{normal.x(), normal.y(), normal.z()}, 0.3));
+  circle_eigen.add_circle({0.1, 0.0, 1.2}, normal, 0.3);
+  expect_same_shapes(circle_algebra, circle_eigen, "circle");
+  // From three points too: the circle through them has the same centre, normal and radius.
+  Scene three_points;
+  three_points.add(circle(point(0.4, 0.0, 1.2), point(0.1, 0.3, 1.2), point(-0.2, 0.0, 1.2)));
+  Scene expected;
+  expected.add_circle({0.1, 0.0, 1.2}, {0.0, 0.0, 1.0}, 0.3);
+  ASSERT_EQ(three_points.shapes().size(), 1u);
+  EXPECT_LT((three_points.shapes()[0].model.col(3) - expected.shapes()[0].model.col(3)).norm(),
+            1e-12);
+  EXPECT_NEAR(three_points.shapes()[0].model.col(0).norm(), 0.3, 1e-12);
+  EXPECT_NEAR(std::abs(three_points.shapes()[0].model.col(2).normalized().z()), 1.0, 1e-12);
+
+  Scene plane_algebra, plane_eigen;
+  plane_algebra.add(plane(std::array<double, 3>{0.0, 0.2, 1.0}, 1.3), colors::plane,
+                    Eigen::Vector3d(0.2, 0.0, 0.0));
+  plane_eigen.add_plane({0.0, 0.2, 1.0}, 1.3, {0.2, 0.0, 0.0});
+  expect_same_shapes(plane_algebra, plane_eigen, "plane");
+
+  Scene sphere_algebra, sphere_eigen;
+  sphere_algebra.add(sphere(std::array<double, 3>{0.0, 0.1, 1.0}, 0.2));
+  sphere_eigen.add_sphere({0.0, 0.1, 1.0}, 0.2);
+  expect_same_shapes(sphere_algebra, sphere_eigen, "sphere");
+}
+
+TEST(SceneAlgebra, FrameFromAMotor) {
+  const Eigen::Quaterniond rotation(Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()));
+  const Eigen::Vector3d translation(0.2, -0.1, 1.4);
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.rotate(rotation);
+  pose.pretranslate(translation);
+  Scene from_motor, from_isometry;
+  from_motor.add_frame(motor_from_isometry(pose), 0.2);
+  from_isometry.add_frame(pose, 0.2);
+  expect_same_shapes(from_motor, from_isometry, "frame");
+}
+
+TEST(SceneAlgebra, ImaginaryAndDegeneratePrimitivesAreSkippedWithAWarning) {
+  Scene scene;
+  // e1 ∧ e2 squares to −1: a point pair with no real points.
+  scene.add(PointPair<double>(vector(1.0, 0.0, 0.0) ^ vector(0.0, 1.0, 0.0)));
+  // σ = c + ½(|c|² + r²) e∞ + e0 is the dual of a sphere of imaginary radius r.
+  DualSphere<double> imaginary = dual_sphere(std::array<double, 3>{0.0, 0.0, 1.0}, 0.0);
+  imaginary[4] += 0.5 * 0.2 * 0.2;
+  scene.add(Sphere<double>(undual(imaginary)));
+  scene.add(point_pair(point(0.1, 0.1, 0.1), point(0.1, 0.1, 0.1)));  // zero pair
+  scene.add(Line<double>{});                                          // zero line
+  EXPECT_TRUE(scene.shapes().empty());
+  ASSERT_EQ(scene.warnings().size(), 4u);
+  EXPECT_NE(scene.warnings()[0].find("imaginary point pair"), std::string::npos)
+      << scene.warnings()[0];
+  EXPECT_NE(scene.warnings()[1].find("imaginary sphere"), std::string::npos) << scene.warnings()[1];
 }
 
 }  // namespace

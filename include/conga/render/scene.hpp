@@ -10,10 +10,12 @@
 
 #include <cstddef>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Geometry>
 
+#include "conga/algebra/types.hpp"
 #include "conga/render/color.hpp"
 #include "conga/render/robot.hpp"
 
@@ -100,6 +102,35 @@ class Scene {
   void add_sphere(const Eigen::Vector3d& center, double radius, Color color = colors::sphere);
   /// A coordinate frame: x, y, z axes in red, green, blue, `length` long (default from sizes()).
   void add_frame(const Eigen::Isometry3d& pose, double length = 0.0);
+
+  // ---- straight from the algebra (outer-product forms, read with the algebra's readers) ----
+  // Imaginary primitives (a point pair with P² < 0, a circle or sphere of imaginary radius) have
+  // no real points to draw: they are skipped with a warning, as are zero or non-finite ones.
+  // Point<double> and DualSphere<double> are one type (same blades): add(X) draws a point; draw a
+  // dual sphere with add(undual(σ)) or add_sphere().
+
+  /// The point X at position(X).
+  void add(const Point<double>& X, Color color = colors::point);
+  /// The point pair P = A ∧ B by its two points.
+  void add(const PointPair<double>& P, Color color = colors::point_pair);
+  /// The line L, drawn ± line_half_length from the foot of `anchor` on it.
+  void add(const Line<double>& L,
+           Color color = colors::line,
+           const Eigen::Vector3d& anchor = Eigen::Vector3d::Zero());
+  /// The circle C by circle_center, circle_normal and circle_radius.
+  void add(const Circle<double>& C, Color color = colors::circle);
+  /// The plane Π by plane_equation, centred at the foot of `anchor`.
+  void add(const Plane<double>& plane,
+           Color color = colors::plane,
+           const Eigen::Vector3d& anchor = Eigen::Vector3d::Zero());
+  /// The sphere S by sphere_parameters.
+  void add(const Sphere<double>& S, Color color = colors::sphere);
+  /// A frame at the pose of motor M (world ← frame).
+  void add_frame(const Motor<double>& M, double length = 0.0);
+
+  /// Appends a message to warnings(), for drawing helpers built on Scene (e.g. add_robot of
+  /// conga/render/chain_robot.hpp).
+  void add_warning(std::string message) { warn(std::move(message)); }
 
   [[nodiscard]] const std::vector<Shape>& shapes() const noexcept { return shapes_; }
   /// One message per skipped object, in insertion order.
