@@ -20,12 +20,14 @@ Eigen::Matrix<T, 3, 3> rotation_of(const Motor<T>& M) {
   return R;
 }
 
-/// t of M = T(t) R.
+/// t of M = T(t) R. With M = T R, T = 1 − ½ t e∞ and R̃R = 1, t = −2 (M R̃)_∞; written out
+/// (the dual-quaternion form t = 2 d r*), this is
+///   t = −2 (m7 (m1, m2, m3) + m0 (m4, m5, m6) + (m4, m5, m6) × (m1, m2, m3)).
 template <class T>
 Eigen::Matrix<T, 3, 1> translation_of(const Motor<T>& M) {
-  // M = T R with T = 1 − ½ t e∞, so M R̃ = T (rotor part has unit norm): t = −2 (M R̃)_∞.
-  const Motor<T> Tr = M * reverse(rotor_part(M));
-  return {T(-2) * Tr[4], T(-2) * Tr[5], T(-2) * Tr[6]};
+  return {T(-2) * (M[7] * M[1] + M[0] * M[4] + M[5] * M[3] - M[6] * M[2]),
+          T(-2) * (M[7] * M[2] + M[0] * M[5] + M[6] * M[1] - M[4] * M[3]),
+          T(-2) * (M[7] * M[3] + M[0] * M[6] + M[4] * M[2] - M[5] * M[1])};
 }
 
 /// A rotor as a motor.

@@ -4,6 +4,8 @@
 #include <limits>
 #include <sstream>
 
+#include "conga/kinematics/impl/sincos.hpp"
+
 namespace conga {
 
 namespace kinematics_detail {
@@ -299,43 +301,79 @@ void Chain<T, N>::validate(const Eigen::MatrixBase<Derived>& q) const {
 
 // ---- evaluation ----------------------------------------------------------------------------
 
+namespace kinematics_detail {
+
+/// Joint screw S = P B P̃ of a joint about (revolute) or along (prismatic) the local z axis of
+/// the frame P, written out: with ω = R e_z and t the origin of P,
+///   revolute:  S = −½ (ω·(e23, e31, e12) + (t × ω)·(e1∞, e2∞, e3∞))   (v₀ = t × ω)
+///   prismatic: S = −½ ω·(e1∞, e2∞, e3∞).
+/// Coefficients {e23, e31, e12, e1∞, e2∞, e3∞} into `out`.
+template <class T>
+inline void joint_screw(const Motor<T>& P, bool revolute, T* out) {
+  // R e_z from the rotor (quaternion w = P0, (x, y, z) = −(P1, P2, P3)).
+  const T wx = T(2) * (P[1] * P[3] - P[0] * P[2]);
+  const T wy = T(2) * (P[2] * P[3] + P[0] * P[1]);
+  const T wz = T(1) - T(2) * (P[1] * P[1] + P[2] * P[2]);
+  if (revolute) {
+    const Eigen::Matrix<T, 3, 1> t = translation_of(P);
+    out[0] = T(-0.5) * wx;
+    out[1] = T(-0.5) * wy;
+    out[2] = T(-0.5) * wz;
+    out[3] = T(-0.5) * (t[1] * wz - t[2] * wy);
+    out[4] = T(-0.5) * (t[2] * wx - t[0] * wz);
+    out[5] = T(-0.5) * (t[0] * wy - t[1] * wx);
+  } else {
+    out[0] = T(0);
+    out[1] = T(0);
+    out[2] = T(0);
+    out[3] = T(-0.5) * wx;
+    out[4] = T(-0.5) * wy;
+    out[5] = T(-0.5) * wz;
+  }
+}
+
+}  // namespace kinematics_detail
+
 template <class T, int N>
 template <class Derived>
 Motor<T> Chain<T, N>::forward(const Eigen::MatrixBase<Derived>& q,
                               Motor<T>* links,
                               T* screws) const {
-  using std::cos;
-  using std::sin;
+  // Canonical product K_0 Z(q_0) K_1 Z(q_1) ⋯ K_N (see Stage): a motor times a constant motor,
+  // then times a two-coefficient versor, per joint.
   using ZRotor = Multivector<T, masks::scalar | bit(blade::e12)>;
   using ZTranslator = Multivector<T, masks::scalar | bit(blade::e3inf)>;
-  using ZRotation = Multivector<T, bit(blade::e12)>;
-  using ZTranslation = Multivector<T, bit(blade::e3inf)>;
   const int n = dof();
   Motor<T> P = first_stage_;
   for (int i = 0; i < n; ++i) {
     const Stage& s = stages_[static_cast<std::size_t>(i)];
-    if (i > 0) P = P * s.stage;
+    // W_i = K_i Z(q_i) does not depend on P, so it (and the sincos) runs beside the previous
+    // joint's product: the dependency chain is one motor product per joint.
     const T qi = q(i);
+    Motor<T> W;
     if (s.revolute) {
-      const T half = T(0.5) * qi;
-      const T sn = sin(half), cs = cos(half);
-      P = P * ZRotor{{cs, -sn}};
+      T sn, cs;
+      kinematics_detail::sincos(T(0.5) * qi, sn, cs);
+      const ZRotor Z{{cs, -sn}};  // cos(q/2) − sin(q/2) e12: rotation by q about z
+      if (i == 0) {
+        P = P * Z;
+      } else {
+        W = s.stage * Z;
+        P = P * W;
+      }
     } else {
-      P = P * ZTranslator{{T(1), T(-0.5) * qi}};
+      const ZTranslator Z{{T(1), T(-0.5) * qi}};  // 1 − ½ q e3∞: translation by q along z
+      if (i == 0) {
+        P = P * Z;
+      } else {
+        W = s.stage * Z;
+        P = P * W;
+      }
     }
     if (links != nullptr) {
       links[i] = s.aligned ? P : Motor<T>(P * ~s.alignment);  // joint frame = P_i Ã_i
     }
-    if (screws != nullptr) {
-      // S_i = P_i B P̃_i with B = −½ e12 (rotation about the canonical z) or −½ e3∞.
-      MotorBivector<T> S;
-      if (s.revolute) {
-        S = project<masks::motor_bivector>(P * ZRotation{{T(-0.5)}} * ~P);
-      } else {
-        S = project<masks::motor_bivector>(P * ZTranslation{{T(-0.5)}} * ~P);
-      }
-      for (int k = 0; k < 6; ++k) screws[6 * i + k] = S[k];
-    }
+    if (screws != nullptr) kinematics_detail::joint_screw(P, s.revolute, screws + 6 * i);
   }
   return P * last_stage_;
 }

@@ -1,0 +1,80 @@
+// Tests of conga/kinematics/impl/sincos.hpp: our sin/cos kernel against std::sin/std::cos.
+#include "conga/kinematics/impl/sincos.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <random>
+
+namespace conga {
+namespace {
+
+/// Error in units of the last place of the reference (at least the ulp of 1e-300 near zero).
+double ulps(double value, double reference) {
+  const double ulp = std::max(std::abs(std::nextafter(reference, INFINITY) - reference), 1e-300);
+  return std::abs(value - reference) / ulp;
+}
+
+TEST(Sincos, WithinTwoUlpOfTheLibraryOnJointRanges) {
+  std::mt19937 rng(1);
+  std::uniform_real_distribution<double> u(-10.0, 10.0);
+  double worst_s = 0, worst_c = 0;
+  for (int i = 0; i < 200000; ++i) {
+    const double x = u(rng);
+    double s, c;
+    kinematics_detail::sincos(x, s, c);
+    worst_s = std::max(worst_s, std::abs(s - std::sin(x)));
+    worst_c = std::max(worst_c, std::abs(c - std::cos(x)));
+    EXPECT_LE(ulps(s, std::sin(x)), 2.0) << x;
+    EXPECT_LE(ulps(c, std::cos(x)), 2.0) << x;
+    if (::testing::Test::HasFailure()) break;
+  }
+  EXPECT_LT(worst_s, 2.3e-16);
+  EXPECT_LT(worst_c, 2.3e-16);
+}
+
+TEST(Sincos, QuadrantBoundariesAndSmallAngles) {
+  constexpr double pi = std::numbers::pi;
+  for (int k = -16; k <= 16; ++k)
+    for (double d : {0.0, 1e-300, 1e-17, 1e-12, -1e-9, 1e-6}) {
+      const double x = k * pi / 4 + d;
+      double s, c;
+      kinematics_detail::sincos(x, s, c);
+      EXPECT_NEAR(s, std::sin(x), 2.3e-16) << x;
+      EXPECT_NEAR(c, std::cos(x), 2.3e-16) << x;
+    }
+  double s, c;
+  kinematics_detail::sincos(0.0, s, c);
+  EXPECT_EQ(s, 0.0);
+  EXPECT_EQ(c, 1.0);
+  kinematics_detail::sincos(1e-200, s, c);
+  EXPECT_EQ(s, 1e-200);
+  EXPECT_EQ(c, 1.0);
+}
+
+TEST(Sincos, LargeAndNonFiniteArgumentsFallBack) {
+  for (double x : {524287.9, 524288.1, -1e6, 1e12, 1e300}) {
+    double s, c;
+    kinematics_detail::sincos(x, s, c);
+    EXPECT_NEAR(s, std::sin(x), 1e-9) << x;
+    EXPECT_NEAR(c, std::cos(x), 1e-9) << x;
+  }
+  for (double x : {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity(),
+                   -std::numeric_limits<double>::infinity()}) {
+    double s = 0, c = 0;
+    kinematics_detail::sincos(x, s, c);
+    EXPECT_TRUE(std::isnan(s) && std::isnan(c)) << x;
+  }
+}
+
+TEST(Sincos, Float) {
+  float s, c;
+  kinematics_detail::sincos(0.7f, s, c);
+  EXPECT_FLOAT_EQ(s, std::sin(0.7f));
+  EXPECT_FLOAT_EQ(c, std::cos(0.7f));
+}
+
+}  // namespace
+}  // namespace conga
