@@ -125,8 +125,8 @@ struct ProductTable {
   template <class T, std::size_t... I>
   static constexpr void run_terms([[maybe_unused]] const T* a, [[maybe_unused]] const T* b,
                                   [[maybe_unused]] T* out, std::index_sequence<I...>) {
-    ((terms[I].first ? void(out[terms[I].k] = scaled<terms[I].coef>(a[terms[I].i] * b[terms[I].j]))
-                     : void(out[terms[I].k] += scaled<terms[I].coef>(a[terms[I].i] * b[terms[I].j]))),
+    ((terms[I].first ? void(out[terms[I].k] = scaled(terms[I].coef, a[terms[I].i] * b[terms[I].j]))
+                     : void(out[terms[I].k] += scaled(terms[I].coef, a[terms[I].i] * b[terms[I].j]))),
      ...);
   }
   template <class T>
@@ -134,15 +134,13 @@ struct ProductTable {
     run_terms(a, b, out, std::make_index_sequence<terms.size()>{});
   }
 
-  template <double C, class T>
-  static constexpr T scaled(const T& x) {
-    if constexpr (C == 1.0) {
-      return x;
-    } else if constexpr (C == -1.0) {
-      return -x;
-    } else {
-      return x * static_cast<T>(C);
-    }
+  // The coefficient is a constant of the table, so after inlining the tests below fold away and
+  // ±1 costs nothing (x·1 and x·(−1) are exact, so the compiler may drop them without -ffast-math).
+  template <class T>
+  static constexpr T scaled(double c, const T& x) {
+    if (c == 1.0) return x;
+    if (c == -1.0) return -x;
+    return x * static_cast<T>(c);
   }
 };
 

@@ -1,0 +1,96 @@
+#pragma once
+// What the paper's experiments share: the dual-Panda rig with the TCP as end effector, the
+// start configuration (both arms at home), a solver entry point that takes --solver into account,
+// and the JSON fields every example writes.
+#include <Eigen/Core>
+#include <cstdio>
+#include <stdexcept>
+#include <string>
+
+#include <conga/algebra/eigen.hpp>
+#include <conga/cdts.hpp>
+#include <conga/optim/problem.hpp>
+#include <conga/optim/solver.hpp>
+#include <conga/robots.hpp>
+
+#include "arguments.hpp"
+#include "json_writer.hpp"
+
+#if defined(CONGA_HAVE_CERES_BACKEND)
+#include <conga/optim/ceres.hpp>
+#endif
+
+namespace conga::examples {
+
+using Rig = robots::DualArmRig<double, 7, 7>;
+using System = cdts::DualArm<double, 7, 7>;
+using Configuration = Eigen::Matrix<double, 14, 1>;
+using Problem = optim::Problem<14>;
+
+/// The rig of the paper's experiments: two Pandas on the table, end effector at the TCP.
+inline Rig experiment_rig() { return robots::dual_panda_rig<double>(robots::PandaEndEffector::tcp); }
+
+inline Configuration home_configuration() {
+  Configuration q;
+  q << robots::franka_panda_home<double>(), robots::franka_panda_home<double>();
+  return q;
+}
+
+/// Solves with our Levenberg–Marquardt (default) or with the Ceres back-end (--solver ceres).
+inline optim::Summary solve(const Arguments& args, const Problem& problem, Configuration& q,
+                            const optim::Options& options = {}) {
+  if (args.solver == "ceres") {
+#if defined(CONGA_HAVE_CERES_BACKEND)
+    return optim::solve_with_ceres(problem, q, options);
+#else
+    throw std::runtime_error("this build of conga has no Ceres back-end (conga::ceres)");
+#endif
+  }
+  optim::Solver<14> solver(options);
+  return solver.solve(problem, q);
+}
+
+/// A residual that keeps q close to q0: r = q − q0, J = I (minimal joint change, eq. 23 pattern).
+inline auto joint_change_residual(const Configuration& q0) {
+  return [q0](const Configuration& q, optim::ValueRef r, optim::JacobianRef<14>* J) {
+    r = q - q0;
+    if (J != nullptr) J->setIdentity();
+    return true;
+  };
+}
+
+/// The end-effector position of arm k (1 or 2) at q.
+inline Eigen::Vector3d end_effector_position(const System& system, const Configuration& q, int k) {
+  const Motor<double> M =
+      k == 1 ? system.arm1().end_effector(q.head<7>()) : system.arm2().end_effector(q.tail<7>());
+  return translation_vector(M);
+}
+
+/// The fields every example's JSON carries about the rig.
+inline void write_rig(JsonWriter& json, const Rig& rig) {
+  const Chain<double, 7> flange = robots::franka_panda<double>(robots::PandaEndEffector::flange);
+  const Motor<double> flange_to_ee = reverse(flange.tool()) * rig.arm1.tool();
+  json.key("rig").begin_object();
+  json.member("base1", to_matrix(rig.base1()));
+  json.member("base2", to_matrix(rig.base2()));
+  json.member("flange_to_ee", to_matrix(flange_to_ee));
+  json.member("ee_frame", "panda_hand_tcp");
+  json.end_object();
+}
+
+/// q1_initial, q2_initial, q1, q2, status, iterations, final_cost.
+inline void write_solution(JsonWriter& json, const Configuration& q0, const Configuration& q,
+                           const optim::Summary& summary) {
+  json.member("q1_initial", q0.head<7>());
+  json.member("q2_initial", q0.tail<7>());
+  json.member("q1", q.head<7>());
+  json.member("q2", q.tail<7>());
+  json.member("status", std::string(optim::to_string(summary.status)));
+  json.member("iterations", summary.iterations);
+  json.member("final_cost", summary.final_cost);
+  json.member("constraint_violation", summary.constraint_violation);
+}
+
+inline Eigen::Vector3d to_vector(const std::array<double, 3>& a) { return {a[0], a[1], a[2]}; }
+
+}  // namespace conga::examples
