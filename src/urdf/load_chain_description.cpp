@@ -882,6 +882,8 @@ ChainDescription guarded(const std::string& source, Body&& body) {
     throw LoadError(source, "<robot>", "out of memory while loading");
   } catch (const std::exception& error) {
     throw LoadError(source, "<robot>", std::string("unexpected error: ") + error.what());
+  } catch (...) {
+    throw LoadError(source, "<robot>", "unexpected error of unknown type");
   }
 }
 

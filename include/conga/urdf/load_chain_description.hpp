@@ -4,6 +4,7 @@
 #include <conga/urdf/load_error.hpp>
 
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <set>
 #include <string>
