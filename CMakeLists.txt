@@ -39,7 +39,9 @@ set(CONGA_EXPORTED_TARGETS conga)
 add_subdirectory(src)
 
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(DIRECTORY robots/ DESTINATION ${CMAKE_INSTALL_DATADIR}/conga/robots)
+if(IS_DIRECTORY ${PROJECT_SOURCE_DIR}/robots)
+  install(DIRECTORY robots/ DESTINATION ${CMAKE_INSTALL_DATADIR}/conga/robots)
+endif()
 # The core goes into congaTargets.cmake; each compiled component into its own
 # conga_<component>Targets.cmake, so that congaConfig.cmake loads a component (and looks for its
 # dependencies: urdfdom, Ceres, ...) only when it was installed and is asked for.

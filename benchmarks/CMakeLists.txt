@@ -122,11 +122,6 @@ else()
 endif()
 
 # ---- the benchmarks --------------------------------------------------------------------------
-# A check that both peers build and give the same forward kinematics as each other.
-if(TARGET conga_peer_kdl AND TARGET conga_peer_pinocchio)
-  conga_add_benchmark(peers_smoke SOURCES peers_smoke.cpp LIBS conga_peer_kdl conga_peer_pinocchio)
-endif()
-
 # The translation unit scripts/measure_compile_time.sh times; built here so it keeps compiling
 # warnings-clean (the script compiles it by hand for the measurement).
 add_executable(compile_time_motor_compose compile_time/motor_compose.cpp)

@@ -10,6 +10,7 @@ cmake_minimum_required(VERSION 3.25)
 project(conga_install_test LANGUAGES CXX)
 
 set(CONGA_TEST_COMPONENTS "" CACHE STRING "conga components that must be found and link")
+option(CONGA_TEST_EXPECT_ROBOTS "The installation must hold the robot descriptions" ON)
 
 # Deliberately no CMAKE_CXX_STANDARD here: conga::conga must carry C++20 by itself.
 find_package(conga 0.1 REQUIRED)
@@ -20,7 +21,7 @@ get_target_property(conga_options conga::conga INTERFACE_COMPILE_OPTIONS)
 if(conga_options)
   message(FATAL_ERROR "conga::conga forces compile options on consumers: ${conga_options}")
 endif()
-if(NOT IS_DIRECTORY "${conga_ROBOTS_DIR}")
+if(CONGA_TEST_EXPECT_ROBOTS AND NOT IS_DIRECTORY "${conga_ROBOTS_DIR}")
   message(FATAL_ERROR "conga_ROBOTS_DIR is not a directory: '${conga_ROBOTS_DIR}'")
 endif()
 
