@@ -52,6 +52,19 @@ void Scene::warn(std::string message) {
   warnings_.push_back(std::move(message));
 }
 
+bool Scene::accept_color(const Color& color, const char* what) {
+  for (float component : {color.r, color.g, color.b, color.a}) {
+    if (!(component >= 0.0f && component <= 1.0f)) {  // also false for NaN
+      std::ostringstream out;
+      out << what << ": colour (" << color.r << ", " << color.g << ", " << color.b << ", "
+          << color.a << ") has a component outside [0, 1]; object skipped";
+      warn(out.str());
+      return false;
+    }
+  }
+  return true;
+}
+
 void Scene::push_sphere(std::size_t object,
                         const Eigen::Vector3d& center,
                         double radius,
@@ -90,6 +103,7 @@ void Scene::push_cylinder(std::size_t object,
 }
 
 void Scene::add_box(const Eigen::Isometry3d& pose, const Eigen::Vector3d& size, Color color) {
+  if (!accept_color(color, "add_box")) return;
   if (!finite(pose) || !finite(size) || (size.array() <= 0.0).any()) {
     warn("add_box: pose or size " + str(size) + " is not finite and positive; box skipped");
     return;
@@ -113,6 +127,7 @@ void Scene::add_capsule(const Eigen::Vector3d& p1,
                         const Eigen::Vector3d& p2,
                         double radius,
                         Color color) {
+  if (!accept_color(color, "add_capsule")) return;
   if (!finite(p1) || !finite(p2) || !finite(radius) || radius <= 0.0) {
     warn("add_capsule: end points " + str(p1) + ", " + str(p2) + " or radius " +
          std::to_string(radius) + " not finite and positive; capsule skipped");
@@ -122,6 +137,7 @@ void Scene::add_capsule(const Eigen::Vector3d& p1,
 }
 
 void Scene::add_robot(const std::vector<RobotLink>& links, const RobotStyle& style) {
+  if (!accept_color(style.color, ("add_robot: robot '" + style.name + "'").c_str())) return;
   for (std::size_t i = 0; i < links.size(); ++i) {
     if (!finite(links[i].pose)) {
       warn("add_robot: robot '" + style.name + "': link " + std::to_string(i) +
@@ -146,6 +162,7 @@ void Scene::add_robot(const std::vector<RobotLink>& links, const RobotStyle& sty
 }
 
 void Scene::add_point(const Eigen::Vector3d& position, Color color) {
+  if (!accept_color(color, "add_point")) return;
   if (!finite(position)) {
     warn("add_point: position " + str(position) + " is not finite; point skipped");
     return;
@@ -154,6 +171,7 @@ void Scene::add_point(const Eigen::Vector3d& position, Color color) {
 }
 
 void Scene::add_point_pair(const Eigen::Vector3d& a, const Eigen::Vector3d& b, Color color) {
+  if (!accept_color(color, "add_point_pair")) return;
   if (!finite(a) || !finite(b)) {
     warn("add_point_pair: points " + str(a) + ", " + str(b) + " not finite; point pair skipped");
     return;
@@ -165,6 +183,7 @@ void Scene::add_point_pair(const Eigen::Vector3d& a, const Eigen::Vector3d& b, C
 }
 
 void Scene::add_line(const Eigen::Vector3d& point, const Eigen::Vector3d& direction, Color color) {
+  if (!accept_color(color, "add_line")) return;
   if (!finite(point) || !finite(direction) || direction.norm() < 1e-12) {
     warn("add_line: point " + str(point) + " or direction " + str(direction) +
          " not finite and non-zero; line skipped");
@@ -178,6 +197,7 @@ void Scene::add_circle(const Eigen::Vector3d& center,
                        const Eigen::Vector3d& normal,
                        double radius,
                        Color color) {
+  if (!accept_color(color, "add_circle")) return;
   if (!finite(center) || !finite(normal) || normal.norm() < 1e-12 || !finite(radius) ||
       radius <= 0.0) {
     warn("add_circle: centre " + str(center) + ", normal " + str(normal) + " or radius " +
@@ -197,6 +217,7 @@ void Scene::add_plane(const Eigen::Vector3d& normal,
                       double distance,
                       const Eigen::Vector3d& anchor,
                       Color color) {
+  if (!accept_color(color, "add_plane")) return;
   if (!finite(normal) || normal.norm() < 1e-12 || !finite(distance) || !finite(anchor)) {
     warn("add_plane: normal " + str(normal) + ", distance " + std::to_string(distance) +
          " or anchor not finite and non-zero; plane skipped");
@@ -224,6 +245,7 @@ void Scene::add_plane(const Eigen::Vector3d& normal,
 }
 
 void Scene::add_sphere(const Eigen::Vector3d& center, double radius, Color color) {
+  if (!accept_color(color, "add_sphere")) return;
   if (!finite(center) || !finite(radius) || radius <= 0.0) {
     warn("add_sphere: centre " + str(center) + " or radius " + std::to_string(radius) +
          " not finite and positive; sphere skipped");

@@ -115,6 +115,18 @@ TEST(Scene, NonFiniteOrDegenerateInputIsSkippedWithAWarning) {
   EXPECT_TRUE(scene.warnings().empty());
 }
 
+TEST(Scene, ColoursOutsideTheUnitRangeOrNaNAreRejected) {
+  Scene scene;
+  scene.add_point({0, 0, 1}, Color{1.2f, 0.0f, 0.0f, 1.0f});
+  scene.add_sphere({0, 0, 1}, 0.1, Color{0.5f, 0.5f, 0.5f, static_cast<float>(nan)});
+  scene.add_robot(test::panda_links(test::rig_base1, test::panda_home),
+                  {Color{0.5f, -0.1f, 0.5f, 1.0f}, "odd arm"});
+  EXPECT_TRUE(scene.shapes().empty());
+  ASSERT_EQ(scene.warnings().size(), 3u);
+  EXPECT_NE(scene.warnings()[0].find("colour"), std::string::npos) << scene.warnings()[0];
+  EXPECT_NE(scene.warnings()[2].find("odd arm"), std::string::npos) << scene.warnings()[2];
+}
+
 TEST(Scene, RobotWithANaNLinkPoseIsSkippedAndNamed) {
   std::vector<RobotLink> links = test::panda_links(test::rig_base1, test::panda_home);
   Scene scene;

@@ -5,8 +5,8 @@
 /// Building a scene needs no GL context; the Renderer draws it.
 ///
 /// Bad input never reaches the renderer: an object with a non-finite pose or parameter, a
-/// non-positive size or a zero direction is skipped, and a message saying which object and why is
-/// appended to warnings().
+/// non-positive size, a zero direction or a colour component outside [0, 1] (or NaN) is skipped,
+/// and a message saying which object and why is appended to warnings().
 
 #include <cstddef>
 #include <string>
@@ -153,6 +153,8 @@ class Scene {
                      double radius,
                      Color color);
   void warn(std::string message);
+  /// False (with a warning naming `what`) unless every component is in [0, 1].
+  bool accept_color(const Color& color, const char* what);
 
   PrimitiveSizes sizes_;
   std::vector<Shape> shapes_;
