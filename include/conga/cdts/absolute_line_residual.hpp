@@ -39,14 +39,15 @@ class AbsoluteLineResidual
       const Motor<T>& M_a = ws.absolute_motor(chart_);
       const auto Y_t = apply(T_a, line_);
       const auto Y_a = apply(M_a, line_);
-      const TranslatorDifferential dt(T_a, line_);
-      const MotorDifferential da(M_a, line_);
-      for (Eigen::Index j = 0; j < J_ma.cols(); ++j) {
-        const auto dT = jacobian_detail::read_column<T, masks::translator>(J_ta, j);
-        const auto dM = jacobian_detail::read_column<T, masks::motor>(J_ma, j);
-        const Multivector<T, blades> dE = commutator(dt(dT), Y_a) + commutator(Y_t, da(dM));
-        jacobian_detail::write_column(*J_r_q, j, dE);
-      }
+      // dE = dY_t × Y_a + Y_t × dY_a, dY_t = 2⟨dT_a L T̃_a⟩, dY_a = 2⟨dM_a L M̃_a⟩.
+      constexpr Mask mt = TranslatorDifferential::result_mask, ma = MotorDifferential::result_mask;
+      const Eigen::Matrix<T, rows_at_compile_time, 4> map_t =
+          right_product_matrix<ProductKind::commutator, mt, blades>(Y_a).lazyProduct(
+              sandwich_matrix(T_a, line_));
+      const Eigen::Matrix<T, rows_at_compile_time, 8> map_a =
+          left_product_matrix<ProductKind::commutator, ma, blades>(Y_t).lazyProduct(
+              sandwich_matrix(M_a, line_));
+      *J_r_q = map_t.lazyProduct(J_ta) + map_a.lazyProduct(J_ma);
     }
     const auto Y_t = apply(ws.absolute_translator(chart_), line_);
     const auto Y_a = apply(ws.absolute_motor(chart_), line_);

@@ -18,28 +18,12 @@
 /// choice is the algebra's log at scalar part 0). The half motor does not depend on the signs of
 /// M1 and M2 (M_r and −M_r give the same M_{r/2}); M_a has the sign of M2.
 #include "conga/algebra/eigen.hpp"
-#include "conga/algebra/exp_log.hpp"
+#include "conga/cdts/half_motor.hpp"
 #include "conga/cdts/jacobian_products.hpp"
 #include "conga/cdts/relative_motor.hpp"
 #include "conga/cdts/types.hpp"
 
 namespace conga::cdts {
-
-/// M_{r/2} = exp(½ log M_r) in the given chart (eq. 8), and J_h_mr = ∂M_{r/2}/∂M_r (8×8) =
-/// J_exp(½ log M_r) · ½ · J_log(M_r), the matrix product of eq. 10.
-template <class T>
-[[nodiscard]] Motor<T> half_motor(const Motor<T>& M_r,
-                                  Chart chart = Chart::decoupled,
-                                  Eigen::Matrix<T, 8, 8>* J_h_mr = nullptr) {
-  if (J_h_mr == nullptr)
-    return chart == Chart::decoupled ? motor_power_decoupled(M_r, T(0.5))
-                                     : motor_power(M_r, T(0.5));
-  Jacobian<T, 8, 8> J;
-  const Motor<T> H = chart == Chart::decoupled ? motor_power_decoupled(M_r, T(0.5), &J)
-                                               : motor_power(M_r, T(0.5), &J);
-  *J_h_mr = to_eigen(J);
-  return H;
-}
 
 /// M_a = M2 M_{r/2} from an already computed relative motor and its Jacobian (so that asking for
 /// both costs one relative Jacobian). J_mr_q is 8 × (N1 + N2), columns [q1 | q2]; J_ma_q gets the
@@ -54,17 +38,19 @@ Motor<T> absolute_motor(const Motor<T>& M_r,
   if (J_ma_q == nullptr) return M2 * half_motor(M_r, chart);
   Eigen::Matrix<T, 8, 8> J_h_mr;
   const Motor<T> H = half_motor(M_r, chart, &J_h_mr);
-  const Eigen::Index n = J_mr_q.cols(), n2 = arm2.joints(), n1 = n - n2;
+  const Eigen::Index n = J_mr_q.cols(), n2 = arm2.joints();
   J_ma_q->resize(8, n);
-  // J_{r/2} = J_h_mr J_mr_q (eq. 10), then M2 J_{r/2} column by column; arm 2's columns also
-  // get J2 M_{r/2} (eq. 9), since M2 itself depends on q2.
-  const MotorJacobian<T, DerivedJr::ColsAtCompileTime> J_half_q = J_h_mr * J_mr_q;
-  left_product_columns<masks::motor>(M2, J_half_q.leftCols(n1), J_ma_q->leftCols(n1));
-  for (Eigen::Index j = 0; j < n2; ++j) {
-    const auto dH = jacobian_detail::read_column<T, masks::motor>(J_half_q, n1 + j);
-    const auto dM2 = jacobian_detail::read_column<T, masks::motor>(arm2.jacobian, j);
-    jacobian_detail::write_column(*J_ma_q, n1 + j, Motor<T>(M2 * dH + dM2 * H));
-  }
+  // J_ma_q = M2 J_{r/2} + [0 | J2 M_{r/2}] with J_{r/2} = J_h_mr J_mr_q (eq. 9–10): the fixed
+  // maps dM ↦ M2 dM and dM2 ↦ dM2 M_{r/2} as 8×8 matrices, composed once.
+  // (lazyProduct: coefficient-based products, unrolled for these small fixed sizes; Eigen's
+  // default would pack them for its large-matrix kernel.)
+  const Eigen::Matrix<T, 8, 8> M2_times_half =
+      left_product_matrix<ProductKind::geometric, masks::motor, masks::motor>(M2).lazyProduct(
+          J_h_mr);
+  *J_ma_q = M2_times_half.lazyProduct(J_mr_q);
+  J_ma_q->rightCols(n2) +=
+      right_product_matrix<ProductKind::geometric, masks::motor, masks::motor>(H).lazyProduct(
+          arm2.jacobian);
   return M2 * H;
 }
 
@@ -92,14 +78,19 @@ Translator<T> translator_part(
     MultivectorJacobian<T, masks::translator, DerivedJ::ColsAtCompileTime>* J_t_q) {
   const Rotor<T> R = rotor_part(M);
   if (J_t_q != nullptr) {
+    // dT = ⟨dM R̃ + M (dR)~⟩_{e∞}: the first term maps dM by R̃ from the right, the second reads
+    // dR = rotor part of dM, reverses it and multiplies by M from the left. The map gets a zero
+    // first row (the scalar part of T stays 1) so that one 4×8 product fills J_t_q.
+    constexpr Mask out = masks::translation_bivector;
+    Eigen::Matrix<T, 4, 8> map = Eigen::Matrix<T, 4, 8>::Zero();
+    map.template bottomRows<3>() =
+        right_product_matrix<ProductKind::geometric, masks::motor, out>(Rotor<T>(reverse(R)));
+    const Eigen::Matrix<T, 3, 4> from_rotor =
+        left_product_matrix<ProductKind::geometric, masks::rotor, out>(M);
+    map.template block<3, 1>(1, 0) += from_rotor.template leftCols<1>();
+    map.template block<3, 3>(1, 1) -= from_rotor.template rightCols<3>();
     J_t_q->resize(4, J_m_q.cols());
-    const Motor<T>& Mc = M;
-    map_columns<T, masks::motor>(J_m_q, *J_t_q, [&](const Motor<T>& dM) {
-      Translator<T> dT =
-          project<masks::translation_bivector>(dM * reverse(R) + Mc * reverse(rotor_part(dM)));
-      dT[0] = T(0);
-      return dT;
-    });
+    *J_t_q = map.lazyProduct(J_m_q);
   }
   Translator<T> out = project<masks::translation_bivector>(M * reverse(R));
   out[0] = T(1);

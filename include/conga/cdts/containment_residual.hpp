@@ -29,15 +29,16 @@ class ContainmentResidual : public Residual<ContainmentResidual<T, N1, N2, Primi
 
   template <class R, class J>
   void evaluate(Workspace& ws, R&& r, J* J_r_q) const {
-    if (J_r_q != nullptr)
-      commutator_columns<masks::point_pair>(primitive_, ws.cooperative_pointpair_jacobian(),
-                                            *J_r_q);
+    if (J_r_q != nullptr) *J_r_q = map_.lazyProduct(ws.cooperative_pointpair_jacobian());
     residual_detail::write_value(
         r, Multivector<T, blades>(commutator(primitive_, ws.cooperative_pointpair())));
   }
 
  private:
   Multivector<T, Primitive> primitive_;
+  /// dP ↦ X_d × dP as a matrix (eq. 20), fixed for the residual's lifetime.
+  Eigen::Matrix<T, rows_at_compile_time, 10> map_ =
+      left_product_matrix<ProductKind::commutator, masks::point_pair, blades>(primitive_);
 };
 
 template <class T, int N1, int N2, Mask Primitive>

@@ -46,8 +46,12 @@ PointPair<T> cooperative_pointpair(const Point<T>& X1,
   if (J_p_q != nullptr) {
     const Eigen::Index n1 = J_x1_q1.cols(), n2 = J_x2_q2.cols();
     J_p_q->resize(10, n1 + n2);
-    outer_left_columns<masks::point>(J_x1_q1, X2, J_p_q->leftCols(n1));    // eq. 13
-    outer_right_columns<masks::point>(X1, J_x2_q2, J_p_q->rightCols(n2));  // eq. 14
+    // eq. 13: dX1 ∧ X2; eq. 14: X1 ∧ dX2 (the two terms of each are the sandwich's, folded into
+    // J_x1, J_x2). Each is a fixed 10×5 map applied to the point Jacobian.
+    J_p_q->leftCols(n1) =
+        right_product_matrix<ProductKind::outer, masks::point>(X2).lazyProduct(J_x1_q1);
+    J_p_q->rightCols(n2) =
+        left_product_matrix<ProductKind::outer, masks::point>(X1).lazyProduct(J_x2_q2);
   }
   return X1 ^ X2;
 }

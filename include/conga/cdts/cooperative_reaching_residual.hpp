@@ -28,13 +28,15 @@ class CooperativeReachingResidual
 
   template <class R, class J>
   void evaluate(Workspace& ws, R&& r, J* J_r_q) const {
-    if (J_r_q != nullptr)
-      outer_right_columns<masks::point_pair>(target_, ws.cooperative_pointpair_jacobian(), *J_r_q);
+    if (J_r_q != nullptr) *J_r_q = map_.lazyProduct(ws.cooperative_pointpair_jacobian());
     residual_detail::write_value(r, Multivector<T, blades>(target_ ^ ws.cooperative_pointpair()));
   }
 
  private:
   Multivector<T, Target> target_;
+  /// dP ↦ X_target ∧ dP as a matrix (eq. 18).
+  Eigen::Matrix<T, rows_at_compile_time, 10> map_ =
+      left_product_matrix<ProductKind::outer, masks::point_pair, blades>(target_);
 };
 
 template <class T, int N1, int N2, Mask Target>

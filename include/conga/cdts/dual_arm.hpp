@@ -15,15 +15,16 @@
 /// (motor only, or motor and 8×N Jacobian when a Jacobian is asked for); each derived quantity
 /// (relative motor, absolute motor per chart, translator, points, pointpair, with or without
 /// Jacobian) is computed the first time it is asked for and kept until q changes. Setting a q equal
-/// (bitwise) to the current one keeps everything, so several residual terms sharing one workspace
-/// compute the kinematics once per solver evaluation. References returned by accessors stay valid
-/// until the next `set_configuration` with a different q. A workspace is not thread-safe; use one
-/// per thread.
+/// (bitwise; double and float only) to the current one keeps everything, so several residual terms
+/// sharing one workspace compute the kinematics once per solver evaluation. References returned by
+/// accessors stay valid until the next `set_configuration` with a different q. A workspace is not
+/// thread-safe; use one per thread.
 ///
 /// Column order of every Jacobian: [q1 | q2], arm 1's N1 joints first.
 #include <Eigen/Core>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <utility>
 
 #include "conga/cdts/absolute_motor.hpp"
@@ -121,7 +122,11 @@ class DualArmWorkspace {
       throw std::invalid_argument("conga::cdts::DualArmWorkspace::set_configuration: expected " +
                                   std::to_string(dof()) + " joint values, got " +
                                   std::to_string(q.size()));
-    if (has_configuration_ && (q.derived().array() == q_.array()).all()) return;
+    // Keep the caches only for a bitwise-equal q of a plain arithmetic scalar: an autodiff scalar
+    // (ceres::Jet) compares values only, and the same value may carry other derivatives.
+    if constexpr (std::is_arithmetic_v<T>) {
+      if (has_configuration_ && (q.derived().array() == q_.array()).all()) return;
+    }
     q_ = q;
     has_configuration_ = true;
     valid_ = 0;

@@ -15,10 +15,19 @@
 /// The sandwich identity: with A = (∂M) X M̃, the second term M X (∂M)~ is the reverse of A
 /// when X̃ = s X (s = ±1 for a homogeneous grade g), and the grade-g part of Ã is s⟨A⟩_g, so the
 /// two terms add up to 2⟨A⟩_g; the sandwich keeps only grade g, one product per column instead
-/// of two. Output matrices are written in place (lvalue matrices, or block expressions such as
+/// of two.
+///
+/// For speed, the same rules are also available as matrices: the linear map x ↦ a ∘ x (or
+/// x ↦ x ∘ b) of a typed product with one operand fixed is a small dense matrix whose entries are
+/// read off the algebra's compile-time product table (column j of it is a ∘ e_j, the typed product
+/// with the j-th basis blade). A chain of such maps is then one or two small matrix products
+/// (vectorised by Eigen) per Jacobian instead of one typed product per column and per factor —
+/// which is how relative_motor, absolute_motor, the pointpair and the residuals use them.
+/// Output matrices are written in place (lvalue matrices, or block expressions such as
 /// `J.leftCols<7>()` passed as temporaries) and must already have the right size.
 #include <Eigen/Core>
 #include <type_traits>
+#include <utility>
 
 #include "conga/algebra/operations.hpp"
 #include "conga/algebra/versor.hpp"
@@ -65,7 +74,83 @@ inline constexpr bool is_homogeneous_v = [] {
   return grades == 1;
 }();
 
+/// Storage index in `In` of the n-th blade of the sub-mask `used` (used ⊆ In).
+constexpr int storage_index_of_nth(Mask in, Mask used, int n) {
+  for (int i = 0; i < 32; ++i)
+    if (contains(used, i) && n-- == 0) return storage_index(in, i);
+  return -1;
+}
+
+/// The sign of each blade of M under reversion (+1 for grades 0, 1, 4, 5; −1 for 2, 3).
+template <class T, Mask M>
+[[nodiscard]] Eigen::Matrix<T, mask_size(M), 1> reverse_signs() {
+  Eigen::Matrix<T, mask_size(M), 1> s;
+  int k = 0;
+  for (int i = 0; i < 32; ++i)
+    if (contains(M, i))
+      s[k++] = T(detail::involution_sign(Involution::reverse, detail::grade_of(i)));
+  return s;
+}
+
 }  // namespace jacobian_detail
+
+/// The matrix L of x ↦ ⟨a ∘ x⟩_Out for x with blades In (∘ = the product `Kind`):
+/// coefficients(⟨a ∘ x⟩_Out) = L · coefficients(x), |Out| × |In|. Built from the algebra's product
+/// table for (a's blades, In, Out), so it is exactly the typed product.
+template <ProductKind Kind, Mask In, Mask Out, class T, Mask MA>
+[[nodiscard]] Eigen::Matrix<T, mask_size(Out), mask_size(In)> left_product_matrix(
+    const Multivector<T, MA>& a) {
+  using Table = detail::ProductTable<Kind, MA, In, Out>;
+  const auto used = a.template eval<Table::used_a>();
+  Eigen::Matrix<T, mask_size(Out), mask_size(In)> L;
+  L.setZero();
+  [&]<std::size_t... I>(std::index_sequence<I...>) {
+    ((L(Table::terms[I].k,
+        jacobian_detail::storage_index_of_nth(In, Table::used_b, Table::terms[I].j)) +=
+      T(Table::terms[I].coef) * used.c[static_cast<std::size_t>(Table::terms[I].i)]),
+     ...);
+  }
+  (std::make_index_sequence<Table::terms.size()>{});
+  return L;
+}
+template <ProductKind Kind, Mask In, class T, Mask MA>
+[[nodiscard]] auto left_product_matrix(const Multivector<T, MA>& a) {
+  return left_product_matrix<Kind, In, product_mask_v<Kind, MA, In>>(a);
+}
+
+/// The matrix R of x ↦ ⟨x ∘ b⟩_Out for x with blades In, |Out| × |In|.
+template <ProductKind Kind, Mask In, Mask Out, class T, Mask MB>
+[[nodiscard]] Eigen::Matrix<T, mask_size(Out), mask_size(In)> right_product_matrix(
+    const Multivector<T, MB>& b) {
+  using Table = detail::ProductTable<Kind, In, MB, Out>;
+  const auto used = b.template eval<Table::used_b>();
+  Eigen::Matrix<T, mask_size(Out), mask_size(In)> R;
+  R.setZero();
+  [&]<std::size_t... I>(std::index_sequence<I...>) {
+    ((R(Table::terms[I].k,
+        jacobian_detail::storage_index_of_nth(In, Table::used_a, Table::terms[I].i)) +=
+      T(Table::terms[I].coef) * used.c[static_cast<std::size_t>(Table::terms[I].j)]),
+     ...);
+  }
+  (std::make_index_sequence<Table::terms.size()>{});
+  return R;
+}
+template <ProductKind Kind, Mask In, class T, Mask MB>
+[[nodiscard]] auto right_product_matrix(const Multivector<T, MB>& b) {
+  return right_product_matrix<Kind, In, product_mask_v<Kind, In, MB>>(b);
+}
+
+/// The matrix of the sandwich differential dV ↦ 2⟨dV (X Ṽ)⟩ (see SandwichDifferential): the
+/// Jacobian of V X Ṽ is this matrix times ∂V/∂q. |apply(V, X)| × |V|.
+template <class T, Mask MV, Mask MX>
+[[nodiscard]] Eigen::Matrix<T, mask_size(sandwich_mask_v<MV, MX>), mask_size(MV)> sandwich_matrix(
+    const Multivector<T, MV>& V, const Multivector<T, MX>& X) {
+  static_assert(jacobian_detail::is_homogeneous_v<Multivector<T, MX>>,
+                "the sandwich differential needs a primitive of a single grade");
+  const Multivector<T, product_mask_v<ProductKind::geometric, MX, MV>> X_V_reverse = X * reverse(V);
+  return T(2) *
+         right_product_matrix<ProductKind::geometric, MV, sandwich_mask_v<MV, MX>>(X_V_reverse);
+}
 
 /// For each column j: out_j = f(in_j), with in_j read as a Multivector<T, In>. f must be linear
 /// and return a concrete multivector (use eval() or a typed result).
@@ -151,8 +236,7 @@ inline Multivector<T, sandwich_mask_v<MV, MX>> sandwich_jacobian(const Multivect
                                                                  const Eigen::MatrixBase<DJ>& J_v_q,
                                                                  const Multivector<T, MX>& X,
                                                                  DOut&& J_y_q) {
-  const SandwichDifferential<T, MV, MX> differential(V, X);
-  map_columns<T, MV>(J_v_q, J_y_q, differential);
+  J_y_q = sandwich_matrix(V, X).lazyProduct(J_v_q);
   return apply(V, X);
 }
 

@@ -39,14 +39,16 @@ class LineAlignmentResidual
       const auto& a1 = ws.arm1();
       const auto& a2 = ws.arm2();
       const Eigen::Index n1 = a1.joints(), n2 = a2.joints();
-      const Differential1 d1(a1.motor, line1_);
-      const Differential2 d2(a2.motor, line2_);
-      map_columns<T, masks::motor>(a1.jacobian, J_r_q->leftCols(n1), [&](const Motor<T>& dM) {
-        return Multivector<T, blades>(commutator(d1(dM), Y2));
-      });
-      map_columns<T, masks::motor>(a2.jacobian, J_r_q->rightCols(n2), [&](const Motor<T>& dM) {
-        return Multivector<T, blades>(commutator(Y1, d2(dM)));
-      });
+      // Arm 1: dY1 × Y2 with dY1 = 2⟨dM1 L1 M̃1⟩; arm 2: Y1 × dY2. Each a fixed map · J_k.
+      constexpr Mask m1 = Differential1::result_mask, m2 = Differential2::result_mask;
+      const Eigen::Matrix<T, rows_at_compile_time, 8> map1 =
+          right_product_matrix<ProductKind::commutator, m1, blades>(Y2).lazyProduct(
+              sandwich_matrix(a1.motor, line1_));
+      const Eigen::Matrix<T, rows_at_compile_time, 8> map2 =
+          left_product_matrix<ProductKind::commutator, m2, blades>(Y1).lazyProduct(
+              sandwich_matrix(a2.motor, line2_));
+      J_r_q->leftCols(n1) = map1.lazyProduct(a1.jacobian);
+      J_r_q->rightCols(n2) = map2.lazyProduct(a2.jacobian);
     }
     residual_detail::write_value(r, Multivector<T, blades>(commutator(Y1, Y2)));
   }

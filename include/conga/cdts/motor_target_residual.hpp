@@ -6,6 +6,7 @@
 /// (screw chart by default; the decoupled chart gives half the rotation angle times the axis and
 /// minus half the translation). E_M = 0 exactly when M = ±M_target.
 /// Jacobian: ∂E/∂q_j = J_log(M̃_target M) · (M̃_target ∂M/∂q_j), one typed product per column.
+#include "conga/algebra/eigen.hpp"
 #include "conga/algebra/exp_log.hpp"
 #include "conga/cdts/residual.hpp"
 
@@ -44,17 +45,9 @@ class MotorTargetResidual : public Residual<MotorTargetResidual<T, N1, N2>, T, N
         log_chart_ == Chart::screw ? log(E, J_log_ptr) : log_decoupled(E, J_log_ptr);
     residual_detail::write_value(r, B);
     if (J_r_q == nullptr) return;
-    const Motor<T>& target_reverse = target_reverse_;
-    map_columns<T, masks::motor>(*J_m_q, *J_r_q, [&](const Motor<T>& dM) {
-      const Motor<T> dE = target_reverse * dM;
-      MotorBivector<T> dB;
-      for (int i = 0; i < 6; ++i) {
-        T sum = J_log(i, 0) * dE[0];
-        for (int k = 1; k < 8; ++k) sum += J_log(i, k) * dE[k];
-        dB[i] = sum;
-      }
-      return dB;
-    });
+    // ∂E = J_log(M̃_t M) · (M̃_t ∂M): a 6×8 map composed once, then applied to ∂M/∂q.
+    const Eigen::Matrix<T, 6, 8> map = to_eigen(J_log).lazyProduct(target_map_);
+    *J_r_q = map.lazyProduct(*J_m_q);
   }
 
  private:
@@ -62,6 +55,9 @@ class MotorTargetResidual : public Residual<MotorTargetResidual<T, N1, N2>, T, N
   Motor<T> target_reverse_;
   Chart absolute_chart_;
   Chart log_chart_;
+  /// dM ↦ M̃_target dM as a matrix.
+  Eigen::Matrix<T, 8, 8> target_map_ =
+      left_product_matrix<ProductKind::geometric, masks::motor, masks::motor>(target_reverse_);
 };
 
 template <class T, int N1, int N2, class... Rest>

@@ -40,11 +40,9 @@ class PrimitiveReachingResidual
   void evaluate(Workspace& ws, R&& r, J* J_r_q) const {
     if (J_r_q != nullptr) {
       const auto& J_m_q = ws.motor_jacobian(motion_, absolute_chart_);
-      const Differential differential(ws.motor(motion_, absolute_chart_), moved_);
-      const Multivector<T, Target>& target = target_;
-      map_columns<T, masks::motor>(J_m_q, *J_r_q, [&](const Motor<T>& dM) {
-        return Multivector<T, blades>(target ^ differential(dM));
-      });
+      const Eigen::Matrix<T, rows_at_compile_time, 8> map =
+          target_map_.lazyProduct(sandwich_matrix(ws.motor(motion_, absolute_chart_), moved_));
+      *J_r_q = map.lazyProduct(J_m_q);
     }
     const Multivector<T, blades> E = target_ ^ apply(ws.motor(motion_, absolute_chart_), moved_);
     residual_detail::write_value(r, E);
@@ -55,6 +53,9 @@ class PrimitiveReachingResidual
   Multivector<T, Target> target_;
   Multivector<T, Moved> moved_;
   Chart absolute_chart_;
+  /// dY ↦ X_d ∧ dY as a matrix.
+  Eigen::Matrix<T, rows_at_compile_time, mask_size(Differential::result_mask)> target_map_ =
+      left_product_matrix<ProductKind::outer, Differential::result_mask, blades>(target_);
 };
 
 template <class T, int N1, int N2, Mask Target, Mask Moved, class... Rest>

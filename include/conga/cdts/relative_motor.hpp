@@ -23,10 +23,16 @@ Motor<T> relative_motor(const ArmKinematics<T, N1>& arm1,
   if (J_mr_q != nullptr) {
     const Eigen::Index n1 = arm1.joints(), n2 = arm2.joints();
     J_mr_q->resize(8, n1 + n2);
-    left_product_columns<masks::motor>(M2_reverse, arm1.jacobian, J_mr_q->leftCols(n1));
-    const Motor<T>& M1 = arm1.motor;
-    map_columns<T, masks::motor>(arm2.jacobian, J_mr_q->rightCols(n2),
-                                 [&](const Motor<T>& dM2) { return Motor<T>(reverse(dM2) * M1); });
+    // Arm 1: dM_r = M̃2 dM1. Arm 2: dM_r = (dM2)~ M1 = S (M̃1 dM2), with S the reverse signs —
+    // each a fixed 8×8 map applied to the arm's 8×N_k Jacobian.
+    J_mr_q->leftCols(n1) =
+        left_product_matrix<ProductKind::geometric, masks::motor, masks::motor>(M2_reverse)
+            .lazyProduct(arm1.jacobian);
+    const Eigen::Matrix<T, 8, 8> arm2_map =
+        jacobian_detail::reverse_signs<T, masks::motor>().asDiagonal() *
+        left_product_matrix<ProductKind::geometric, masks::motor, masks::motor>(
+            Motor<T>(reverse(arm1.motor)));
+    J_mr_q->rightCols(n2) = arm2_map.lazyProduct(arm2.jacobian);
   }
   return M2_reverse * arm1.motor;
 }
