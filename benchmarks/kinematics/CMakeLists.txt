@@ -8,3 +8,9 @@ if(TARGET conga_peer_pinocchio)
   list(APPEND kinematics_peers conga_peer_pinocchio)
 endif()
 conga_add_benchmark(kinematics_bench SOURCES kinematics_bench.cpp LIBS ${kinematics_peers})
+
+# The compile-time translation unit (timed by scripts/measure_compile_time.sh); built here so it
+# keeps compiling warnings-clean.
+add_executable(compile_time_panda compile_time_panda.cpp)
+target_link_libraries(compile_time_panda PRIVATE conga::conga)
+conga_target_warnings(compile_time_panda)

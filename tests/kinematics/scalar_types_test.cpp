@@ -78,11 +78,14 @@ TEST(ScalarTypes, JetDerivativesEqualTheAnalyticJacobian) {
     const Motor<double> M = chain.end_effector(q, &J);
     Chain<Jet7, 7>::MotorJacobian Jj;
     const Motor<Jet7> Mj = chain_j.end_effector(qj, &Jj);
+    // The Jet path takes sin/cos from the library (through Jet's own sin/cos), the double path
+    // from kinematics/impl/sincos.hpp; they differ by up to 2 ulp, which the 7 products carry
+    // to a few 1e-16: hence 1e-14 on values, not bit equality.
     for (int k = 0; k < 8; ++k) {
-      EXPECT_NEAR(Mj[k].a, M[k], 1e-15);
+      EXPECT_NEAR(Mj[k].a, M[k], 1e-14);
       for (int i = 0; i < 7; ++i) {
         EXPECT_NEAR(Mj[k].v[i], J(k, i), 1e-14) << k << "," << i;
-        EXPECT_NEAR(Jj(k, i).a, J(k, i), 1e-15);
+        EXPECT_NEAR(Jj(k, i).a, J(k, i), 1e-14);
       }
     }
   }

@@ -2,7 +2,6 @@
 /// Implementation of conga::Chain (included by conga/kinematics/chain.hpp only).
 #include <cmath>
 #include <limits>
-#include <sstream>
 
 #include "conga/kinematics/impl/sincos.hpp"
 
