@@ -30,8 +30,7 @@ int main() {
 #endif
 #if defined(CONGA_TEST_HAS_RENDER)
     const auto context = conga::render::create_context();
-    std::printf("conga install test: conga::render context: %s\n",
-                context->description().c_str());
+    std::printf("conga install test: conga::render context: %s\n", context->description().c_str());
 #endif
   } catch (const std::exception& error) {
     std::fprintf(stderr, "conga install test: %s\n", error.what());
