@@ -42,7 +42,8 @@ void expect_jacobians(std::mt19937& rng, const Space& space, int count, const st
     typename Space::PrimitiveJacobian J;
     const auto W = space.cooperative_primitive(q, &J);
     const auto W_value = space.cooperative_primitive(q);
-    for (int k = 0; k < Space::Primitive::size; ++k) EXPECT_EQ(W[k], W_value[k]);
+    // The chain's motor-only and motor-with-Jacobian passes may differ by rounding.
+    for (int k = 0; k < Space::Primitive::size; ++k) EXPECT_NEAR(W[k], W_value[k], 1e-14);
     const auto f = [&](const Eigen::VectorXd& x) {
       return test::coefficients(space.cooperative_primitive(x));
     };

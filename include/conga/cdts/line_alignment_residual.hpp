@@ -33,6 +33,12 @@ class LineAlignmentResidual
 
   template <class R, class J>
   void evaluate(Workspace& ws, R&& r, J* J_r_q) const {
+    // Jacobian first: the arms' FK-with-Jacobian pass then provides the motors the values use too
+    // (the chain's motor-only pass may differ from it by rounding).
+    if (J_r_q != nullptr) {
+      (void)ws.arm1();
+      (void)ws.arm2();
+    }
     const auto Y1 = apply(ws.motor1(), line1_);
     const auto Y2 = apply(ws.motor2(), line2_);
     if (J_r_q != nullptr) {
