@@ -28,7 +28,9 @@ using Configuration = Eigen::Matrix<double, 14, 1>;
 using Problem = optim::Problem<14>;
 
 /// The rig of the paper's experiments: two Pandas on the table, end effector at the TCP.
-inline Rig experiment_rig() { return robots::dual_panda_rig<double>(robots::PandaEndEffector::tcp); }
+inline Rig experiment_rig() {
+  return robots::dual_panda_rig<double>(robots::PandaEndEffector::tcp);
+}
 
 inline Configuration home_configuration() {
   Configuration q;
@@ -36,14 +38,42 @@ inline Configuration home_configuration() {
   return q;
 }
 
-/// Solves with our Levenberg–Marquardt (default) or with the Ceres back-end (--solver ceres).
-inline optim::Summary solve(const Arguments& args, const Problem& problem, Configuration& q,
+/// Which solver runs the experiment: our Levenberg–Marquardt / augmented Lagrangian
+/// (conga::optim::Solver) or the Ceres back-end (conga::optim::solve_with_ceres).
+enum class SolverBackend { lm, ceres };
+
+[[nodiscard]] inline const char* to_string(SolverBackend backend) {
+  return backend == SolverBackend::ceres ? "ceres" : "lm";
+}
+
+/// "lm" or "ceres"; throws std::invalid_argument naming anything else.
+[[nodiscard]] inline SolverBackend parse_solver_backend(const std::string& name) {
+  if (name == "lm") return SolverBackend::lm;
+  if (name == "ceres") return SolverBackend::ceres;
+  throw std::invalid_argument("unknown solver '" + name + "' (expected lm or ceres)");
+}
+
+/// True when this build has the Ceres back-end (component conga::ceres).
+[[nodiscard]] constexpr bool have_ceres_backend() {
+#if defined(CONGA_HAVE_CERES_BACKEND)
+  return true;
+#else
+  return false;
+#endif
+}
+
+/// Solves `problem` from q (overwritten with the result) with the chosen back-end and options.
+inline optim::Summary solve(SolverBackend backend,
+                            const Problem& problem,
+                            Configuration& q,
                             const optim::Options& options = {}) {
-  if (args.solver == "ceres") {
+  if (backend == SolverBackend::ceres) {
 #if defined(CONGA_HAVE_CERES_BACKEND)
     return optim::solve_with_ceres(problem, q, options);
 #else
-    throw std::runtime_error("this build of conga has no Ceres back-end (conga::ceres)");
+    throw std::runtime_error(
+        "this build of conga has no Ceres back-end (component conga::ceres was not built: "
+        "Ceres 2.1 not found; Debian: libceres-dev)");
 #endif
   }
   optim::Solver<14> solver(options);
@@ -79,7 +109,9 @@ inline void write_rig(JsonWriter& json, const Rig& rig) {
 }
 
 /// q1_initial, q2_initial, q1, q2, status, iterations, final_cost.
-inline void write_solution(JsonWriter& json, const Configuration& q0, const Configuration& q,
+inline void write_solution(JsonWriter& json,
+                           const Configuration& q0,
+                           const Configuration& q,
                            const optim::Summary& summary) {
   json.member("q1_initial", q0.head<7>());
   json.member("q2_initial", q0.tail<7>());
@@ -91,6 +123,8 @@ inline void write_solution(JsonWriter& json, const Configuration& q0, const Conf
   json.member("constraint_violation", summary.constraint_violation);
 }
 
-inline Eigen::Vector3d to_vector(const std::array<double, 3>& a) { return {a[0], a[1], a[2]}; }
+inline Eigen::Vector3d to_vector(const std::array<double, 3>& a) {
+  return {a[0], a[1], a[2]};
+}
 
 }  // namespace conga::examples

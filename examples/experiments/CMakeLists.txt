@@ -1,15 +1,12 @@
-# The paper's experiments (section IV) as programs; tests/examples asserts their claims.
-find_package(Ceres QUIET)
+# The paper's experiments (section IV and Fig. 2) as programs; tests/examples asserts their
+# claims. Each program is a thin main() around examples/experiments/<name>.hpp, which the demo
+# (examples/demo) and the tests share.
+include(${PROJECT_SOURCE_DIR}/examples/common/experiments.cmake)
 foreach(experiment reach_point reach_circle align_axes reach_plane)
-  if(NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${experiment}.cpp)
-    continue()
-  endif()
   add_executable(${experiment} ${experiment}.cpp)
-  target_include_directories(${experiment} PRIVATE ${PROJECT_SOURCE_DIR}/examples)
-  target_link_libraries(${experiment} PRIVATE conga::conga)
-  if(TARGET conga::ceres)
-    target_link_libraries(${experiment} PRIVATE conga::ceres)
-    target_compile_definitions(${experiment} PRIVATE CONGA_HAVE_CERES_BACKEND=1)
-  endif()
-  conga_target_warnings(${experiment})
+  conga_example_experiment_setup(${experiment})
 endforeach()
+if(NOT TARGET conga::render)
+  message(STATUS "conga: the experiment programs are built without pictures (--png says that "
+                 "conga::render is missing)")
+endif()

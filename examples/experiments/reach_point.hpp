@@ -1,0 +1,247 @@
+#pragma once
+// Experiment A of the paper (eq. 22, Fig. 3): two Pandas reach for a single point through the
+// cooperative pointpair P = X1 ∧ X2. The residual X_t ∧ P (the circle through the target and
+// both end effectors) vanishes when either end effector is at the target, so the problem itself
+// decides which arm reaches. Posed as the smallest joint change subject to that residual (the
+// pattern of eq. 23), the arm closer to the target moves and the other stays where it was. (Plain
+// least squares on the residual alone moves both arms: the far arm's Jacobian columns are not
+// zero.)
+//
+// X_t ∧ X1 ∧ X2 also vanishes when X1 = X2 anywhere (section III-B): with a target out of reach,
+// the solver found that zero, bringing the two hands together and reporting success. Its norm is
+// ½ d_t1 d_t2 d_12 (the Gram determinant of three null vectors, d the distances), so dividing by
+// the end-effector distance d_12 removes exactly that spurious zero and keeps the two that matter:
+//
+//     min ½‖q − q0‖²  subject to  (X_t ∧ X1(q1) ∧ X2(q2)) / |x1 − x2| = 0.
+//
+// Near the start d_12 ≈ 1 m, so the scaling changes nothing there; where the hands coincide the
+// constraint is undefined and says so (the solver then stops with numerical_failure).
+#include <Eigen/Core>
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "common/experiment.hpp"
+#include "common/figure.hpp"
+
+namespace conga::examples {
+
+/// The claim of experiment A, as the tests assert it.
+struct ReachPointClaim {
+  static constexpr double reach_tolerance = 1e-6;      ///< reaching end effector to target [m]
+  static constexpr double other_arm_tolerance = 1e-5;  ///< other arm's ‖Δq‖∞ [rad]
+};
+
+/// One reaching task and what came of it.
+struct ReachPointRun {
+  Eigen::Vector3d target = Eigen::Vector3d::Zero();
+  Configuration q_initial = Configuration::Zero();
+  Configuration q = Configuration::Zero();
+  optim::Summary summary;
+  int reaching_arm = 0;         ///< the arm whose end effector ends closer to the target (1 or 2)
+  double reach_error = 0;       ///< |x_reaching − target| [m]
+  double other_arm_motion = 0;  ///< ‖Δq‖∞ of the other arm [rad]
+  double reaching_arm_motion = 0;  ///< ‖Δq‖∞ of the reaching arm [rad]
+  double initial_separation = 0;   ///< |x1 − x2| at the start [m]; 0 means P = 0 (degenerate)
+  double final_separation = 0;     ///< |x1 − x2| at the result [m]
+
+  [[nodiscard]] bool claim_holds() const {
+    return summary.status == optim::Status::converged &&
+           reach_error <= ReachPointClaim::reach_tolerance &&
+           other_arm_motion <= ReachPointClaim::other_arm_tolerance;
+  }
+};
+
+struct ReachPointExperiment {
+  SolverBackend solver = SolverBackend::lm;
+  std::vector<ReachPointRun> runs;
+
+  [[nodiscard]] bool claims_hold() const {
+    for (const auto& run : runs)
+      if (!run.claim_holds()) return false;
+    return !runs.empty();
+  }
+};
+
+/// One target in front of each arm (the arms stand at y = ∓0.5 on the table top, z = 1).
+inline std::array<Eigen::Vector3d, 2> reach_point_targets() {
+  return {Eigen::Vector3d(0.45, -0.30, 1.30), Eigen::Vector3d(0.40, 0.65, 1.20)};
+}
+
+/// The constraint of experiment A: E = (X_t ∧ X1 ∧ X2) / d with d = |x1 − x2| (10 rows, the
+/// grade-3 blades of X_t ∧ P), and its Jacobian J_E = (J − E ∂d) / d from the CDTS layer's
+/// Jacobian J of X_t ∧ P and ∂d = (x1 − x2)ᵀ[∂x1 | −∂x2] / d. x_k and ∂x_k are the e1, e2, e3
+/// rows of the end-effector points X_k = x_k + ½x_k² e∞ + e0 and their Jacobians (exact
+/// differences, unlike d² = −2 X1·X2, whose cancellation leaves ~1e-16 m² of noise). Not
+/// evaluable (returns false) when the end effectors are closer than 1 nm.
+class SeparatedReachingResidual {
+ public:
+  SeparatedReachingResidual(const cdts::SharedWorkspace<double, 7, 7>& workspace,
+                            const Eigen::Vector3d& target)
+      : reach_(workspace, point(target)), workspace_(workspace) {}
+
+  [[nodiscard]] static constexpr int rows() { return 10; }
+
+  bool operator()(const Configuration& q, optim::ValueRef r, optim::JacobianRef<14>* J_r_q) const {
+    if (!reach_(q, r, J_r_q)) return false;  // sets the shared workspace to q
+    cdts::DualArmWorkspace<double, 7, 7>& ws = *workspace_;
+    const Point<double>& X1 = ws.point1();
+    const Point<double>& X2 = ws.point2();
+    const Eigen::Vector3d difference(X1[0] - X2[0], X1[1] - X2[1], X1[2] - X2[2]);
+    const double d = difference.norm();
+    if (!(d > 1e-9)) return false;  // X1 = X2: eq. 22's residual is 0 for any target here
+    r /= d;
+    if (J_r_q != nullptr) {
+      Eigen::Matrix<double, 1, 14> J_d_q;
+      J_d_q.head<7>().noalias() = difference.transpose() * ws.point1_jacobian().topRows<3>() / d;
+      J_d_q.tail<7>().noalias() = -difference.transpose() * ws.point2_jacobian().topRows<3>() / d;
+      J_r_q->array() /= d;
+      J_r_q->noalias() -= r * (J_d_q / d);
+    }
+    return true;
+  }
+
+ private:
+  cdts::CooperativeReachingResidual<double, 7, 7> reach_;
+  cdts::SharedWorkspace<double, 7, 7> workspace_;
+};
+
+/// Solver settings of experiment A (the defaults; see docs/experiments.md).
+inline optim::Options reach_point_options() {
+  return optim::Options{};
+}
+
+/// Solves eq. 22 (as minimal joint change subject to X_t ∧ P = 0) for one target from q0.
+inline ReachPointRun solve_reach_point(const System& system,
+                                       const Configuration& q0,
+                                       const Eigen::Vector3d& target,
+                                       SolverBackend backend,
+                                       const optim::Options& options = reach_point_options()) {
+  auto workspace = cdts::make_workspace(system);
+  const SeparatedReachingResidual reach(workspace, target);
+  Problem problem;
+  problem.add_residual(14, joint_change_residual(q0), 1.0, "joint change");
+  problem.add_constraint(reach.rows(), reach, "X_target ^ P / |x1 - x2|");
+  problem.set_bounds(system.lower_limits(), system.upper_limits());
+
+  ReachPointRun run;
+  run.target = target;
+  run.q_initial = q0;
+  run.q = q0;
+  run.initial_separation =
+      (end_effector_position(system, q0, 1) - end_effector_position(system, q0, 2)).norm();
+  run.summary = solve(backend, problem, run.q, options);
+  const double d1 = (end_effector_position(system, run.q, 1) - target).norm();
+  const double d2 = (end_effector_position(system, run.q, 2) - target).norm();
+  run.reaching_arm = d1 <= d2 ? 1 : 2;
+  run.reach_error = std::min(d1, d2);
+  const double motion1 = (run.q.head<7>() - q0.head<7>()).cwiseAbs().maxCoeff();
+  const double motion2 = (run.q.tail<7>() - q0.tail<7>()).cwiseAbs().maxCoeff();
+  run.final_separation =
+      (end_effector_position(system, run.q, 1) - end_effector_position(system, run.q, 2)).norm();
+  run.reaching_arm_motion = run.reaching_arm == 1 ? motion1 : motion2;
+  run.other_arm_motion = run.reaching_arm == 1 ? motion2 : motion1;
+  return run;
+}
+
+/// Both targets of reach_point_targets(), each from home.
+inline ReachPointExperiment run_reach_point(const Rig& rig, SolverBackend backend) {
+  const System system(rig.arm1, rig.arm2);
+  ReachPointExperiment experiment;
+  experiment.solver = backend;
+  for (const Eigen::Vector3d& target : reach_point_targets())
+    experiment.runs.push_back(solve_reach_point(system, home_configuration(), target, backend));
+  return experiment;
+}
+
+/// The human summary: which arm reached, how close, how still the other arm stayed.
+inline void print_reach_point(const ReachPointExperiment& experiment, const char* indent = "") {
+  for (const ReachPointRun& run : experiment.runs) {
+    if (run.summary.status == optim::Status::converged)
+      std::printf(
+          "%starget (%.2f, %.2f, %.2f): arm %d reaches it to %.1e m (moving up to %.2f "
+          "rad); arm %d moves %.1e rad. %s\n",
+          indent, run.target.x(), run.target.y(), run.target.z(), run.reaching_arm, run.reach_error,
+          run.reaching_arm_motion, 3 - run.reaching_arm, run.other_arm_motion,
+          run.claim_holds() ? "Claim holds." : "CLAIM NOT MET.");
+    else  // e.g. out of reach: say so, and what the best effort is
+      std::printf(
+          "%starget (%.2f, %.2f, %.2f): NOT REACHED (solver: %s); best effort: arm %d "
+          "ends %.3g m from it, arm %d moves %.1e rad.\n",
+          indent, run.target.x(), run.target.y(), run.target.z(),
+          std::string(optim::to_string(run.summary.status)).c_str(), run.reaching_arm,
+          run.reach_error, 3 - run.reaching_arm, run.other_arm_motion);
+    if (run.initial_separation < 1e-9)
+      std::printf(
+          "%s  the end effectors coincide at the start (P = 0), where eq. 22 is undefined "
+          "(X_t ^ P = 0 for any target): separate them first\n",
+          indent);
+    std::printf("%s  %s: %s\n", indent, to_string(experiment.solver),
+                run.summary.brief_report().c_str());
+  }
+}
+
+inline void write_reach_point_json(const ReachPointExperiment& experiment,
+                                   const Rig& rig,
+                                   const std::string& path) {
+  JsonWriter json;
+  json.begin_object();
+  json.member("experiment", "reach_point").member("equation", 22);
+  json.member("constraint", "(X_target ^ X1 ^ X2) / |x1 - x2| = 0");
+  json.member("solver", to_string(experiment.solver));
+  write_rig(json, rig);
+  json.key("runs").begin_array();
+  for (const ReachPointRun& run : experiment.runs) {
+    json.begin_object();
+    write_solution(json, run.q_initial, run.q, run.summary);
+    json.member("target", run.target);
+    json.member("reaching_arm", run.reaching_arm);
+    json.member("reach_error", run.reach_error);
+    json.member("reaching_arm_motion", run.reaching_arm_motion);
+    json.member("other_arm_motion", run.other_arm_motion);
+    json.member("initial_separation", run.initial_separation);
+    json.member("final_separation", run.final_separation);
+    json.end_object();
+  }
+  json.end_array().end_object();
+  json.save(path);
+}
+
+#if defined(CONGA_EXAMPLES_HAVE_RENDER)
+/// Fig. 3: one panel per target, each seen from the side of the arm that reaches; initial arms
+/// white (translucent), final arms grey, the target red.
+inline std::vector<Panel> reach_point_panels(const Rig& rig,
+                                             const ReachPointExperiment& experiment) {
+  std::vector<Panel> panels;
+  for (const ReachPointRun& run : experiment.runs) {
+    Panel panel;
+    render::add_table(panel.scene, rig.table);
+    add_arms(panel.scene, rig, run.q, figure_colors::final_arm, "final");
+    add_arms(panel.scene, rig, run.q_initial, figure_colors::initial, "initial");
+    panel.scene.add(point(run.target), render::colors::point);
+    const double side = run.reaching_arm == 2 ? 1.0 : -1.0;  // arm 1 stands at y = −0.5
+    panel.camera = render::Camera::look_at({1.9, 2.0 * side, 2.05}, {0.25, 0.1 * side, 1.45},
+                                           Eigen::Vector3d::UnitZ(), 34.0);
+    panels.push_back(std::move(panel));
+  }
+  return panels;
+}
+#endif
+
+/// Writes Fig. 3 to `path` (PNG); false (with a message) when this build or machine cannot draw.
+inline bool save_reach_point_figure(const std::string& path,
+                                    const Rig& rig,
+                                    const ReachPointExperiment& experiment) {
+#if defined(CONGA_EXAMPLES_HAVE_RENDER)
+  return save_figure(path, "reach_point", [&] { return reach_point_panels(rig, experiment); });
+#else
+  (void)rig;
+  (void)experiment;
+  return report_no_renderer(path, "reach_point");
+#endif
+}
+
+}  // namespace conga::examples
