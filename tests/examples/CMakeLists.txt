@@ -1,0 +1,37 @@
+# Tests of the example programs (examples/experiments, examples/demo): each runs a program, reads
+# its JSON (nlohmann-json, Debian nlohmann-json3-dev) and asserts the paper's claim from the joint
+# vectors; reach_point_test also calls the experiment's function for the edge cases.
+if(NOT CONGA_BUILD_EXAMPLES)
+  message(STATUS "conga: CONGA_BUILD_EXAMPLES is OFF, tests/examples skipped")
+  return()
+endif()
+find_package(nlohmann_json 3 QUIET)
+if(NOT nlohmann_json_FOUND)
+  message(WARNING "conga: nlohmann-json3-dev not found, tests/examples skipped")
+  return()
+endif()
+include(${PROJECT_SOURCE_DIR}/examples/common/experiments.cmake)
+
+set(have_ceres 0)
+if(TARGET conga::ceres)
+  set(have_ceres 1)
+endif()
+set(have_render 0)
+if(TARGET conga::render)
+  set(have_render 1)
+endif()
+
+foreach(test reach_point reach_circle align_axes reach_plane demo)
+  set(program ${test})
+  if(test STREQUAL "demo")
+    set(program conga_demo)
+  endif()
+  string(TOUPPER ${test} upper)
+  conga_add_test(examples_${test}_test SOURCES ${test}_test.cpp LIBS nlohmann_json::nlohmann_json)
+  conga_example_experiment_setup(examples_${test}_test)
+  target_compile_definitions(examples_${test}_test PRIVATE
+      CONGA_${upper}_PROGRAM="$<TARGET_FILE:${program}>"
+      CONGA_TEST_HAVE_CERES=${have_ceres}
+      CONGA_TEST_HAVE_RENDER=${have_render})
+  add_dependencies(examples_${test}_test ${program})
+endforeach()
