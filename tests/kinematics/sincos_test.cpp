@@ -8,6 +8,8 @@
 #include <numbers>
 #include <random>
 
+#include <Eigen/Core>
+
 namespace conga {
 namespace {
 
@@ -67,6 +69,24 @@ TEST(Sincos, LargeAndNonFiniteArgumentsFallBack) {
     kinematics_detail::sincos(x, s, c);
     EXPECT_TRUE(std::isnan(s) && std::isnan(c)) << x;
   }
+}
+
+TEST(Sincos, BatchEqualsSingleCallsAndFixesUpLargeAngles) {
+  Eigen::VectorXd q(6);
+  q << 0.3, -2.9, 1e7, std::numeric_limits<double>::quiet_NaN(), 5.0, -1e-300;
+  double s[6], c[6];
+  kinematics_detail::sincos_all(q, 6, 0.5, s, c);
+  for (int i = 0; i < 6; ++i) {
+    double si, ci;
+    kinematics_detail::sincos(0.5 * q[i], si, ci);
+    if (std::isnan(q[i])) {
+      EXPECT_TRUE(std::isnan(s[i]) && std::isnan(c[i]));
+    } else {
+      EXPECT_EQ(s[i], si) << i;
+      EXPECT_EQ(c[i], ci) << i;
+    }
+  }
+  EXPECT_NEAR(s[2], std::sin(5e6), 1e-12);
 }
 
 TEST(Sincos, Float) {

@@ -37,6 +37,8 @@
 #include "conga/algebra/operations.hpp"
 #include "conga/algebra/products.hpp"
 #include "conga/algebra/types.hpp"
+#include "conga/kinematics/impl/inline.hpp"
+#include "conga/kinematics/impl/sparse_motor.hpp"
 #include "conga/kinematics/jacobian_frame.hpp"
 #include "conga/kinematics/joint.hpp"
 #include "conga/kinematics/link_inertial.hpp"
@@ -228,7 +230,8 @@ class Chain {
   /// two-coefficient versors Z (a z rotor {cos, e12} or a z translator {1, e3∞}), which is what
   /// makes a joint step cheap.
   struct Stage {
-    Motor<T> stage = identity_motor<T>();  ///< K_i = Ã_{i−1} · origin_i · A_i (K_0 without base)
+    /// K_i = Ã_{i−1} · origin_i · A_i (K_0 without the base), as typed sparse factors.
+    kinematics_detail::SparseMotor<T> stage;
     Rotor<T> alignment{{T(1), T(0), T(0), T(0)}};  ///< A_i
     bool aligned = true;                  ///< A_i is the identity (axis = +z)
     bool revolute = true;
@@ -240,6 +243,13 @@ class Chain {
   void validate_motor(const Motor<T>& M, const std::string& what) const;
   [[noreturn]] void fail(const std::string& message) const;
 
+  /// P · K_i · Z(q_i) (for i = 0: base · K_0 · Z(q_0)), given sin and cos of q_i/2. Forced inline: called once per joint in
+  /// the hot loop, and an out-of-line call returns the motor through memory.
+  CONGA_KINEMATICS_ALWAYS_INLINE Motor<T> joint_step(const Motor<T>& P,
+                                                     int i,
+                                                     const T& qi,
+                                                     const T& sin_half,
+                                                     const T& cos_half) const;
   /// The forward pass: returns M(q); fills link motors and/or screws (6×N column-major) when the
   /// pointers are non-null.
   template <class Derived>
@@ -260,7 +270,7 @@ class Chain {
   Motor<T> base_ = identity_motor<T>();
   Motor<T> tool_ = identity_motor<T>();
   Motor<T> first_stage_ = identity_motor<T>();  ///< base · K_0
-  Motor<T> last_stage_ = identity_motor<T>();   ///< K_N = Ã_{N−1} · tool
+  kinematics_detail::SparseMotor<T> last_stage_;  ///< K_N = Ã_{N−1} · tool
   std::vector<FixedFrame<T>> frames_;
   LinkInertial<T> base_inertial_;
 };

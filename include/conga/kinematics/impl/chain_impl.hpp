@@ -152,18 +152,19 @@ void Chain<T, N>::rebuild_stages() {
     s.aligned = j.axis[0] == T(0) && j.axis[1] == T(0) && j.axis[2] == T(1);
     s.alignment = s.aligned ? Rotor<T>{{T(1), T(0), T(0), T(0)}}
                             : kinematics_detail::alignment_rotor(j.axis);
-    s.stage = eval(kinematics_detail::motor_from(previous_inverse) * j.origin * s.alignment);
+    s.stage = kinematics_detail::split(
+        eval(kinematics_detail::motor_from(previous_inverse) * j.origin * s.alignment));
     previous_inverse = eval(reverse(s.alignment));
   }
-  first_stage_ = eval(base_ * stages_[0].stage);
-  last_stage_ = eval(kinematics_detail::motor_from(previous_inverse) * tool_);
+  first_stage_ = eval(base_ * stages_[0].stage.motor);
+  last_stage_ = kinematics_detail::split(eval(kinematics_detail::motor_from(previous_inverse) * tool_));
 }
 
 template <class T, int N>
 void Chain<T, N>::set_base(const Motor<T>& base) {
   validate_motor(base, "the base motor");
   base_ = base;
-  first_stage_ = eval(base_ * stages_[0].stage);
+  first_stage_ = eval(base_ * stages_[0].stage.motor);
 }
 
 template <class T, int N>
@@ -308,7 +309,7 @@ namespace kinematics_detail {
 ///   prismatic: S = −½ ω·(e1∞, e2∞, e3∞).
 /// Coefficients {e23, e31, e12, e1∞, e2∞, e3∞} into `out`.
 template <class T>
-inline void joint_screw(const Motor<T>& P, bool revolute, T* out) {
+CONGA_KINEMATICS_ALWAYS_INLINE void joint_screw(const Motor<T>& P, bool revolute, T* out) {
   // R e_z from the rotor (quaternion w = P0, (x, y, z) = −(P1, P2, P3)).
   const T wx = T(2) * (P[1] * P[3] - P[0] * P[2]);
   const T wy = T(2) * (P[2] * P[3] + P[0] * P[1]);
@@ -334,59 +335,72 @@ inline void joint_screw(const Motor<T>& P, bool revolute, T* out) {
 }  // namespace kinematics_detail
 
 template <class T, int N>
+CONGA_KINEMATICS_ALWAYS_INLINE Motor<T> Chain<T, N>::joint_step(const Motor<T>& P,
+                                                                int i,
+                                                                const T& qi,
+                                                                const T& sin_half,
+                                                                const T& cos_half) const {
+  using ZRotor = Multivector<T, masks::scalar | bit(blade::e12)>;
+  using ZTranslator = Multivector<T, masks::scalar | bit(blade::e3inf)>;
+  const Stage& s = stages_[static_cast<std::size_t>(i)];
+  const Motor<T> PK = i == 0 ? first_stage_ : kinematics_detail::times(P, s.stage);
+  if (s.revolute) return PK * ZRotor{{cos_half, -sin_half}};  // rotation by q about z
+  return PK * ZTranslator{{T(1), T(-0.5) * qi}};                 // translation by q along z
+}
+
+template <class T, int N>
 template <class Derived>
 Motor<T> Chain<T, N>::forward(const Eigen::MatrixBase<Derived>& q,
                               Motor<T>* links,
                               T* screws) const {
-  // Canonical product K_0 Z(q_0) K_1 Z(q_1) ⋯ K_N (see Stage): a motor times a constant motor,
-  // then times a two-coefficient versor, per joint.
-  using ZRotor = Multivector<T, masks::scalar | bit(blade::e12)>;
-  using ZTranslator = Multivector<T, masks::scalar | bit(blade::e3inf)>;
+  // Canonical product K_0 Z(q_0) K_1 Z(q_1) ⋯ Z(q_{N−1}) K_N (see Stage), each constant K_i
+  // applied as its typed sparse factors and each Z as a two-coefficient versor
+  // cos(q/2) − sin(q/2) e12 (revolute) or 1 − ½ q e3∞ (prismatic).
   const int n = dof();
-  Motor<T> P = first_stage_;
+  // The half-angle sines and cosines first, in one pass off the product's dependency chain
+  // (for prismatic joints the values are unused). Fixed N: on the stack; dynamic: a stack
+  // buffer for up to 32 joints, otherwise computed per joint.
+  constexpr int buffer = N == Eigen::Dynamic ? 32 : N;
+  std::array<T, static_cast<std::size_t>(buffer)> sin_half, cos_half;
+  const bool batched = n <= buffer;
+  if (batched) kinematics_detail::sincos_all(q.derived(), n, T(0.5), sin_half.data(), cos_half.data());
+  Motor<T> P = identity_motor<T>();
   for (int i = 0; i < n; ++i) {
     const Stage& s = stages_[static_cast<std::size_t>(i)];
-    // W_i = K_i Z(q_i) does not depend on P, so it (and the sincos) runs beside the previous
-    // joint's product: the dependency chain is one motor product per joint.
-    const T qi = q(i);
-    Motor<T> W;
-    if (s.revolute) {
-      T sn, cs;
-      kinematics_detail::sincos(T(0.5) * qi, sn, cs);
-      const ZRotor Z{{cs, -sn}};  // cos(q/2) − sin(q/2) e12: rotation by q about z
-      if (i == 0) {
-        P = P * Z;
-      } else {
-        W = s.stage * Z;
-        P = P * W;
-      }
+    if (batched) {
+      P = joint_step(P, i, q(i), sin_half[static_cast<std::size_t>(i)],
+                     cos_half[static_cast<std::size_t>(i)]);
     } else {
-      const ZTranslator Z{{T(1), T(-0.5) * qi}};  // 1 − ½ q e3∞: translation by q along z
-      if (i == 0) {
-        P = P * Z;
-      } else {
-        W = s.stage * Z;
-        P = P * W;
-      }
+      T sn, cs;
+      kinematics_detail::sincos(T(0.5) * q(i), sn, cs);
+      P = joint_step(P, i, q(i), sn, cs);
     }
     if (links != nullptr) {
       links[i] = s.aligned ? P : Motor<T>(P * ~s.alignment);  // joint frame = P_i Ã_i
     }
     if (screws != nullptr) kinematics_detail::joint_screw(P, s.revolute, screws + 6 * i);
   }
-  return P * last_stage_;
+  return kinematics_detail::times(P, last_stage_);
 }
 
 template <class T, int N>
 template <class Screws, class Out>
 void Chain<T, N>::motor_jacobian_from_screws(const Screws& screws, const Motor<T>& M, Out& J) {
-  // ∂M/∂q_i = S_i M (eq. 5 with the prefix form derived in docs/math/kinematics.md).
-  for (Eigen::Index i = 0; i < screws.cols(); ++i) {
-    MotorBivector<T> S;
-    for (int k = 0; k < 6; ++k) S[k] = screws(k, i);
-    const Motor<T> d = S * M;
-    for (int k = 0; k < 8; ++k) J(k, i) = d[k];
-  }
+  // ∂M/∂q_i = S_i M (eq. 5 in the prefix form of docs/math/kinematics.md §2). S ↦ S M is linear,
+  // so all columns are one small matrix product J = Φ(M) · [S_1 … S_N] with Φ's columns
+  // e23 M, e31 M, e12 M, e1∞ M, e2∞ M, e3∞ M (six single-blade products, 8 multiplications each).
+  Eigen::Matrix<T, 8, 6> Phi;
+  const auto column = [&](int c, const auto& blade_times_M) {
+    const Motor<T> d = blade_times_M;
+    for (int k = 0; k < 8; ++k) Phi(k, c) = d[k];
+  };
+  column(0, Multivector<T, bit(blade::e23)>{{T(1)}} * M);
+  column(1, Multivector<T, bit(blade::e31)>{{T(1)}} * M);
+  column(2, Multivector<T, bit(blade::e12)>{{T(1)}} * M);
+  column(3, Multivector<T, bit(blade::e1inf)>{{T(1)}} * M);
+  column(4, Multivector<T, bit(blade::e2inf)>{{T(1)}} * M);
+  column(5, Multivector<T, bit(blade::e3inf)>{{T(1)}} * M);
+  J.noalias() = Phi * screws;
 }
 
 template <class T, int N>
@@ -398,21 +412,28 @@ void Chain<T, N>::geometric_jacobian_from_screws(const Screws& screws,
   // S = −½ (ω·E + v₀·E∞): ω = −2 S_E, v₀ = −2 S_∞ (velocity of the point at the world origin);
   // the end-effector origin t moves with v = v₀ + ω × t.
   const Eigen::Matrix<T, 3, 1> t = kinematics_detail::translation_of(M);
+  const bool body = frame == JacobianFrame::body;
+  const Eigen::Matrix<T, 3, 3> R =
+      body ? kinematics_detail::rotation_of(M) : Eigen::Matrix<T, 3, 3>::Identity();
   for (Eigen::Index i = 0; i < screws.cols(); ++i) {
-    const Eigen::Matrix<T, 3, 1> w(T(-2) * screws(0, i), T(-2) * screws(1, i), T(-2) * screws(2, i));
-    const Eigen::Matrix<T, 3, 1> v0(T(-2) * screws(3, i), T(-2) * screws(4, i),
-                                    T(-2) * screws(5, i));
-    const Eigen::Matrix<T, 3, 1> v(v0[0] + w[1] * t[2] - w[2] * t[1],
-                                   v0[1] + w[2] * t[0] - w[0] * t[2],
-                                   v0[2] + w[0] * t[1] - w[1] * t[0]);
-    J.template block<3, 1>(0, i) = v;
-    J.template block<3, 1>(3, i) = w;
-  }
-  if (frame == JacobianFrame::body) {
-    const Eigen::Matrix<T, 3, 3> Rt = kinematics_detail::rotation_of(M).transpose();
-    for (Eigen::Index i = 0; i < screws.cols(); ++i) {
-      J.template block<3, 1>(0, i) = Rt * J.template block<3, 1>(0, i);
-      J.template block<3, 1>(3, i) = Rt * J.template block<3, 1>(3, i);
+    const T wx = T(-2) * screws(0, i), wy = T(-2) * screws(1, i), wz = T(-2) * screws(2, i);
+    const T vx = T(-2) * screws(3, i) + (wy * t[2] - wz * t[1]);
+    const T vy = T(-2) * screws(4, i) + (wz * t[0] - wx * t[2]);
+    const T vz = T(-2) * screws(5, i) + (wx * t[1] - wy * t[0]);
+    if (body) {  // Rᵀ v, Rᵀ ω
+      J(0, i) = R(0, 0) * vx + R(1, 0) * vy + R(2, 0) * vz;
+      J(1, i) = R(0, 1) * vx + R(1, 1) * vy + R(2, 1) * vz;
+      J(2, i) = R(0, 2) * vx + R(1, 2) * vy + R(2, 2) * vz;
+      J(3, i) = R(0, 0) * wx + R(1, 0) * wy + R(2, 0) * wz;
+      J(4, i) = R(0, 1) * wx + R(1, 1) * wy + R(2, 1) * wz;
+      J(5, i) = R(0, 2) * wx + R(1, 2) * wy + R(2, 2) * wz;
+    } else {
+      J(0, i) = vx;
+      J(1, i) = vy;
+      J(2, i) = vz;
+      J(3, i) = wx;
+      J(4, i) = wy;
+      J(5, i) = wz;
     }
   }
 }
