@@ -15,6 +15,7 @@
 //   *_dynamic          conga with a run-time sized model (Eigen::Dynamic), same algorithms
 #include <benchmark/benchmark.h>
 
+#include <Eigen/Cholesky>
 #include <cstdio>
 #include <cstdlib>
 #include <random>
@@ -175,6 +176,42 @@ void BM_conga_forward_crba(benchmark::State& state) {
   }
 }
 
+// The joint transforms alone (7 sin/cos pairs and the Rodrigues update): the floor under every
+// algorithm above.
+void BM_conga_joint_transforms(benchmark::State& state) {
+  const auto& model = panda_model();
+  Data<double, 7> data(model);
+  const auto& in = inputs();
+  std::size_t k = 0;
+  for (auto _ : state) {
+    update_joint_transforms(model, data, in.q[k]);
+    benchmark::DoNotOptimize(data.rotation[6].data());
+    benchmark::ClobberMemory();
+    k = (k + 1) % kInputs;
+  }
+}
+
+// The same route with Eigen's LLT instead of our unblocked Cholesky (cholesky.hpp), to justify
+// having our own.
+void BM_conga_forward_crba_eigen_llt(benchmark::State& state) {
+  const auto& model = panda_model();
+  Data<double, 7> data(model);
+  Eigen::LLT<Mat7> llt;
+  Vec7 ddq;
+  const auto& in = inputs();
+  std::size_t k = 0;
+  for (auto _ : state) {
+    mass_matrix(model, data, in.q[k]);
+    nonlinear_effects(model, data, in.q[k], in.v[k]);
+    llt.compute(data.mass_matrix);
+    ddq = in.tau[k] - data.tau;
+    llt.solveInPlace(ddq);
+    benchmark::DoNotOptimize(ddq.data());
+    benchmark::ClobberMemory();
+    k = (k + 1) % kInputs;
+  }
+}
+
 // The run-time sized model takes Eigen::VectorXd inputs; convert once, outside the loop.
 template <>
 void BM_conga_rnea<Eigen::Dynamic>(benchmark::State& state) {
@@ -232,12 +269,14 @@ void BM_conga_aba<Eigen::Dynamic>(benchmark::State& state) {
   }
 }
 
+BENCHMARK(BM_conga_joint_transforms)->Name("conga/joint_transforms");
 BENCHMARK(BM_conga_rnea<7>)->Name("conga/rnea");
 BENCHMARK(BM_conga_gravity<7>)->Name("conga/gravity");
 BENCHMARK(BM_conga_nonlinear_effects<7>)->Name("conga/nonlinear_effects");
 BENCHMARK(BM_conga_mass_matrix<7>)->Name("conga/mass_matrix");
 BENCHMARK(BM_conga_aba<7>)->Name("conga/aba");
 BENCHMARK(BM_conga_forward_crba<7>)->Name("conga/forward_crba");
+BENCHMARK(BM_conga_forward_crba_eigen_llt)->Name("conga/forward_crba_eigen_llt");
 BENCHMARK(BM_conga_rnea<Eigen::Dynamic>)->Name("conga/rnea_dynamic");
 BENCHMARK(BM_conga_mass_matrix<Eigen::Dynamic>)->Name("conga/mass_matrix_dynamic");
 BENCHMARK(BM_conga_aba<Eigen::Dynamic>)->Name("conga/aba_dynamic");

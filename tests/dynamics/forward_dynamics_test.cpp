@@ -118,6 +118,12 @@ TEST(ForwardDynamics, JointMovingNoInertiaThrowsInsteadOfReturningGarbage) {
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("not positive definite"), std::string::npos) << e.what();
   }
+  try {
+    aba(model, data, q, Vec7::Zero(), Vec7::Zero());
+    FAIL() << "expected an exception";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("joint 6 moves no inertia"), std::string::npos) << e.what();
+  }
 }
 
 // Passive, frictionless Panda released from rest at a generic configuration and integrated with
@@ -176,8 +182,11 @@ TEST(ForwardDynamics, PassiveArmConservesEnergyUnderRk4At1kHzFor10s) {
   // The arm really moves: joint limits are not modelled, it swings and the light wrist spins up
   // to tens of rad/s, which is what makes this a demanding energy test.
   EXPECT_GT(run.max_kinetic, 10.0);
-  // Measured 6.3e-5 J (7e-7 of E0) on x86-64 g++ 12 -O2; the bound is 3× that.
-  EXPECT_LT(run.max_deviation, 2e-4);
+  // The motion is chaotic after a few seconds, so the trajectory — and with it the peak speeds
+  // and the exact error — depends on the last bits of every operation. Measured with g++ 12:
+  // 1.1e-4 … 1.2e-4 J (≈ 1.4e-6 of E0) at -O1, -O2 and -O3 -march=native, 6.3e-5 J with the C
+  // library's sin/cos instead of ours. The bound is 4× the largest of these.
+  EXPECT_LT(run.max_deviation, 5e-4);
 }
 
 TEST(ForwardDynamics, EnergyErrorShrinksAtFourthOrderInTheStep) {

@@ -6,6 +6,8 @@
 /// faster one at 7 joints is what `forward_dynamics` uses (docs/math/dynamics.md §6). Spatial
 /// 6-vectors here are angular first, [ω; v] — the order of the motor bivector coefficients
 /// {e23, e31, e12, e1∞, e2∞, e3∞}.
+#include <stdexcept>
+#include <string>
 #include <type_traits>
 
 #include "conga/dynamics/data.hpp"
@@ -48,7 +50,9 @@ inline void add_articulated_to_parent(const Matrix6<T>& Ia,
 
 }  // namespace detail
 
-/// q̈ by the articulated-body algorithm, into data.ddq (also returned).
+/// q̈ by the articulated-body algorithm, into data.ddq (also returned). Throws
+/// std::invalid_argument for a non-finite or wrongly sized input and std::runtime_error when a
+/// joint moves no inertia (the articulated inertia about its axis is 0, M is singular).
 template <class T, int N>
 inline const JointVector<T, N>& aba(const Model<T, N>& model,
                                     Data<T, N>& data,
@@ -121,6 +125,10 @@ inline const JointVector<T, N>& aba(const Model<T, N>& model,
       D = body.axis.dot(U.template tail<3>());
       u = tau[i] - body.axis.dot(pA.template tail<3>());
     }
+    if (!(D > T(0)))
+      throw std::runtime_error("conga::dynamics::aba: joint " + std::to_string(i) +
+                               " moves no inertia (articulated inertia about its axis is not "
+                               "positive)");
     const T Dinv = T(1) / D;
     data.inverse_joint_inertia[i] = Dinv;
     data.joint_bias[i] = u;

@@ -13,34 +13,35 @@
 
 namespace conga::dynamics {
 
-/// M(q), full symmetric, into data.mass_matrix (also returned). Units kg·m² (revolute rows).
-/// Independent of gravity and of the base pose.
+namespace detail {
+
+/// CRBA on the joint transforms already in data.rotation / data.translation.
 template <class T, int N>
-inline const JointMatrix<T, N>& mass_matrix(const Model<T, N>& model,
-                                            Data<T, N>& data,
-                                            const std::type_identity_t<JointVector<T, N>>& q) {
-  detail::check_input(model, q, "q");
+inline const JointMatrix<T, N>& mass_matrix_from_transforms(const Model<T, N>& model,
+                                                            Data<T, N>& data) {
   const int n = model.dof();
 
   // Forward: base_T_i, composite seeds and the joint axes in base coordinates.
   for (int i = 0; i < n; ++i) {
     const auto k = static_cast<std::size_t>(i);
     const Body<T>& body = model.bodies()[k];
-    detail::joint_transform(model, i, q[i], data.rotation[k], data.translation[k]);
     if (i == 0) {
       data.base_rotation[k] = data.rotation[k];
       data.base_translation[k] = data.translation[k];
     } else {
       data.base_translation[k] =
-          data.base_translation[k - 1] + data.base_rotation[k - 1] * data.translation[k];
-      data.base_rotation[k] = data.base_rotation[k - 1] * data.rotation[k];
+          data.base_translation[k - 1] + rotate(data.base_rotation[k - 1], data.translation[k]);
+      data.base_rotation[k] = multiply(data.base_rotation[k - 1], data.rotation[k]);
     }
     data.composite[k] = body.inertia.transformed(data.base_rotation[k], data.base_translation[k]);
-    const Vector3<T> axis = data.base_rotation[k] * body.axis;
+    // A z axis (every joint of a DH-built arm) is the third column of base_R_i.
+    const Vector3<T> axis = model.joint_cache(i).axis_is_z
+                                ? Vector3<T>(data.base_rotation[k].col(2))
+                                : rotate(data.base_rotation[k], body.axis);
     if (body.type == JointType::revolute) {
       // Rotation about the line through o_i along u: at the base origin the velocity is o_i × u.
       data.base_axis_angular[k] = axis;
-      data.base_axis_linear[k] = detail::cross(data.base_translation[k], axis);
+      data.base_axis_linear[k] = cross(data.base_translation[k], axis);
     } else {
       data.base_axis_angular[k].setZero();
       data.base_axis_linear[k] = axis;
@@ -55,8 +56,8 @@ inline const JointMatrix<T, N>& mass_matrix(const Model<T, N>& model,
     const Vector3<T>& sw = data.base_axis_angular[k];
     const Vector3<T>& sv = data.base_axis_linear[k];
     // Wrench needed to move the composite along S_i at unit rate: [Ī ω + h × v; m v − h × ω].
-    const Vector3<T> moment = Ic.rotational * sw + detail::cross(Ic.first_moment, sv);
-    const Vector3<T> force = Ic.mass * sv - detail::cross(Ic.first_moment, sw);
+    const Vector3<T> moment = rotate(Ic.rotational, sw) + cross(Ic.first_moment, sv);
+    const Vector3<T> force = Ic.mass * sv - cross(Ic.first_moment, sw);
     for (int j = 0; j <= i; ++j) {
       const auto l = static_cast<std::size_t>(j);
       const T mji = data.base_axis_angular[l].dot(moment) + data.base_axis_linear[l].dot(force);
@@ -65,6 +66,18 @@ inline const JointMatrix<T, N>& mass_matrix(const Model<T, N>& model,
     }
   }
   return data.mass_matrix;
+}
+
+}  // namespace detail
+
+/// M(q), full symmetric, into data.mass_matrix (also returned). Units kg·m² (revolute rows).
+/// Independent of gravity and of the base pose.
+template <class T, int N>
+inline const JointMatrix<T, N>& mass_matrix(const Model<T, N>& model,
+                                            Data<T, N>& data,
+                                            const std::type_identity_t<JointVector<T, N>>& q) {
+  update_joint_transforms(model, data, q);
+  return detail::mass_matrix_from_transforms(model, data);
 }
 
 }  // namespace conga::dynamics

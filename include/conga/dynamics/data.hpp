@@ -6,8 +6,6 @@
 /// name says "base" (the chain's base frame). Spatial quantities are kept as pairs of 3-vectors
 /// (angular, linear) rather than 6-vectors: see docs/math/dynamics.md §2 for the correspondence
 /// to motor-algebra bivectors.
-#include <Eigen/Cholesky>
-
 #include "conga/dynamics/model.hpp"
 #include "conga/dynamics/types.hpp"
 
@@ -47,7 +45,10 @@ struct Data {
   JointVector<T, N> tau;              ///< last rnea / gravity / nonlinear-effects result [N·m, N]
   JointMatrix<T, N> mass_matrix;      ///< last mass_matrix result, full symmetric
   JointVector<T, N> ddq;              ///< last forward-dynamics result [rad/s², m/s²]
-  Eigen::LLT<JointMatrix<T, N>> mass_matrix_cholesky;  ///< of mass_matrix, for forward dynamics
+  /// Cholesky factor L of mass_matrix (lower triangle; M = L Lᵀ) and 1 / diag(L), left by
+  /// forward_dynamics_crba for further solves at the same q (cholesky.hpp).
+  JointMatrix<T, N> mass_matrix_factor;
+  JointVector<T, N> mass_matrix_factor_inverse_diagonal;
 
   explicit Data(const Model<T, N>& model)
       : inverse_joint_inertia(model.dof()),
@@ -55,7 +56,8 @@ struct Data {
         tau(model.dof()),
         mass_matrix(model.dof(), model.dof()),
         ddq(model.dof()),
-        mass_matrix_cholesky(model.dof()) {
+        mass_matrix_factor(model.dof(), model.dof()),
+        mass_matrix_factor_inverse_diagonal(model.dof()) {
     if constexpr (N == Eigen::Dynamic) {
       const auto n = static_cast<std::size_t>(model.dof());
       for (auto* v : {&rotation, &base_rotation}) v->resize(n);
@@ -71,6 +73,8 @@ struct Data {
     tau.setZero();
     ddq.setZero();
     mass_matrix.setZero();
+    mass_matrix_factor.setZero();
+    mass_matrix_factor_inverse_diagonal.setZero();
   }
 };
 

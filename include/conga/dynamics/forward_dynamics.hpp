@@ -4,12 +4,14 @@
 /// Two routes: `forward_dynamics_crba` (mass matrix by CRBA, nonlinear effects by RNEA, then a
 /// Cholesky solve) and `aba` (aba.hpp). `forward_dynamics` is the one measured faster at the
 /// Panda's 7 joints (docs/math/dynamics.md §6 and benchmarks/dynamics/): CRBA + Cholesky. The
-/// Cholesky factor is left in data.mass_matrix_cholesky, so a caller that needs M⁻¹ b for other
-/// right-hand sides at the same q gets them for the price of two triangular solves.
+/// Cholesky factor is left in data.mass_matrix_factor, so a caller that needs M⁻¹ b for other
+/// right-hand sides at the same q gets them for the price of two triangular solves
+/// (`cholesky_solve_in_place`).
 #include <stdexcept>
 #include <type_traits>
 
 #include "conga/dynamics/aba.hpp"
+#include "conga/dynamics/cholesky.hpp"
 #include "conga/dynamics/crba.hpp"
 #include "conga/dynamics/data.hpp"
 #include "conga/dynamics/friction.hpp"
@@ -19,7 +21,8 @@
 namespace conga::dynamics {
 
 /// q̈ via CRBA + RNEA + Cholesky, into data.ddq (also returned). data.mass_matrix and
-/// data.mass_matrix_cholesky hold M(q) and its factor afterwards, data.tau the nonlinear effects.
+/// data.mass_matrix_factor hold M(q) and its Cholesky factor afterwards, data.tau the nonlinear
+/// effects.
 /// Throws std::invalid_argument for a non-finite or wrongly sized input, and std::runtime_error
 /// if M is not positive definite — a joint that moves no mass or inertia (e.g. a massless tip).
 template <class T, int N>
@@ -31,15 +34,19 @@ inline const JointVector<T, N>& forward_dynamics_crba(
     const std::type_identity_t<JointVector<T, N>>& tau,
     const ExternalWrench<T>* external_wrench = nullptr) {
   detail::check_input(model, tau, "tau");
-  mass_matrix(model, data, q);
-  nonlinear_effects(model, data, q, qd, external_wrench);
-  data.mass_matrix_cholesky.compute(data.mass_matrix);
-  if (data.mass_matrix_cholesky.info() != Eigen::Success)
+  detail::check_input(model, qd, "qd");
+  // One set of joint transforms (one sin/cos per joint) for both passes.
+  update_joint_transforms(model, data, q);
+  detail::mass_matrix_from_transforms(model, data);
+  detail::rnea_sweep<true, false, true>(model, data, q, &qd, nullptr, external_wrench);
+  if (!cholesky_factor(data.mass_matrix, data.mass_matrix_factor,
+                       data.mass_matrix_factor_inverse_diagonal))
     throw std::runtime_error(
         "conga::dynamics::forward_dynamics: the mass matrix is not positive definite (some joint "
         "moves no mass or inertia, or the model's inertias are not physical)");
   data.ddq = tau - data.tau;
-  data.mass_matrix_cholesky.solveInPlace(data.ddq);
+  cholesky_solve_in_place(data.mass_matrix_factor, data.mass_matrix_factor_inverse_diagonal,
+                          data.ddq);
   return data.ddq;
 }
 

@@ -3,9 +3,11 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 
 #include "conga/dynamics/data.hpp"
 #include "conga/dynamics/model.hpp"
+#include "conga/dynamics/sin_cos.hpp"
 
 namespace conga::dynamics {
 namespace detail {
@@ -14,7 +16,7 @@ namespace detail {
 /// Revolute: R = R0 + sin(qi)·A + (1 − cos(qi))·B (Rodrigues multiplied through by R0, see
 /// Model::JointCache), p = p0. Prismatic: R = R0, p = p0 + qi·R0·axis.
 template <class T, int N>
-inline void joint_transform(const Model<T, N>& model,
+[[gnu::always_inline]] inline void joint_transform(const Model<T, N>& model,
                             int i,
                             const T& qi,
                             Matrix3<T>& rotation,
@@ -22,11 +24,12 @@ inline void joint_transform(const Model<T, N>& model,
   const Body<T>& b = model.bodies()[static_cast<std::size_t>(i)];
   const auto& c = model.joint_cache(i);
   if (b.type == JointType::revolute) {
-    using std::cos;
-    using std::sin;
-    const T s = sin(qi);
-    const T versine = T(1) - cos(qi);
-    rotation = b.origin_rotation + s * c.rotation_sin + versine * c.rotation_versine;
+    T s, c_q;
+    sin_cos(qi, s, c_q);
+    const T versine = T(1) - c_q;
+    for (int k = 0; k < 9; ++k)
+      rotation.data()[k] = b.origin_rotation.data()[k] + s * c.rotation_sin.data()[k] +
+                           versine * c.rotation_versine.data()[k];
     translation = b.origin_translation;
   } else {
     rotation = b.origin_rotation;
@@ -48,7 +51,14 @@ inline void check_input(const Model<T, N>& model, const JointVector<T, N>& x, co
                                   std::to_string(model.dof()) + " joints");
   }
   bool finite = true;
-  for (int i = 0; i < model.dof(); ++i) finite = finite && isfinite(x[i]);
+  if constexpr (std::is_floating_point_v<T>) {
+    // x − x is 0 for finite x and NaN otherwise: one vectorised pass, no branch per entry.
+    T sum(0);
+    for (int i = 0; i < model.dof(); ++i) sum += x[i] - x[i];
+    finite = sum == T(0);
+  } else {
+    for (int i = 0; i < model.dof(); ++i) finite = finite && isfinite(x[i]);
+  }
   if (!finite) {
     for (int i = 0; i < model.dof(); ++i)
       if (!isfinite(x[i]))

@@ -64,6 +64,7 @@ class Model {
     Matrix3<T> rotation_sin = Matrix3<T>::Zero();      ///< A = R0 [a]×
     Matrix3<T> rotation_versine = Matrix3<T>::Zero();  ///< B = R0 [a]×²
     Vector3<T> slide_direction = Vector3<T>::Zero();   ///< d = R0 a
+    bool axis_is_z = false;                            ///< a = (0, 0, 1) exactly: cheaper axes
   };
 
   explicit Model(Bodies bodies) : bodies_(std::move(bodies)) {
@@ -175,6 +176,7 @@ class Model {
     cache_[i].rotation_sin = b.origin_rotation * S;
     cache_[i].rotation_versine = cache_[i].rotation_sin * S;
     cache_[i].slide_direction = b.origin_rotation * b.axis;
+    cache_[i].axis_is_z = b.axis[0] == T(0) && b.axis[1] == T(0) && b.axis[2] == T(1);
   }
 
   Bodies bodies_;

@@ -24,8 +24,9 @@ namespace detail {
 
 /// One RNEA sweep in body frames with spatial quantities as (angular, linear) 3-vector pairs.
 /// kVelocity / kAcceleration drop the q̇ and q̈ terms at compile time, so g(q) costs a third of
-/// a full rnea.
-template <bool kVelocity, bool kAcceleration, class T, int N>
+/// a full rnea. kTransformsReady: data.rotation/translation already hold the transforms of q
+/// (forward dynamics computes them once for both of its passes).
+template <bool kVelocity, bool kAcceleration, bool kTransformsReady = false, class T, int N>
 inline const JointVector<T, N>& rnea_sweep(const Model<T, N>& model,
                                            Data<T, N>& data,
                                            const std::type_identity_t<JointVector<T, N>>& q,
@@ -44,26 +45,33 @@ inline const JointVector<T, N>& rnea_sweep(const Model<T, N>& model,
     const Body<T>& body = model.bodies()[k];
     Matrix3<T>& E = data.rotation[k];
     Vector3<T>& p = data.translation[k];
-    joint_transform(model, i, q[i], E, p);
+    if constexpr (!kTransformsReady) joint_transform(model, i, q[i], E, p);
     const Vector3<T>& a = body.axis;
     const bool revolute = body.type == JointType::revolute;
 
     // Motion transform parent → body: [ω; v] ↦ [Eᵀω; Eᵀ(v + ω × p)]; the same for accelerations.
     Vector3<T> w, v, dw, dv;
     if constexpr (kVelocity) {
-      w = E.transpose() * w_parent;
-      v = E.transpose() * (v_parent + cross(w_parent, p));
+      w = rotate_transpose(E, w_parent);
+      v = rotate_transpose(E, Vector3<T>(v_parent + cross(w_parent, p)));
     }
     if constexpr (kVelocity || kAcceleration) {
-      dw = E.transpose() * dw_parent;
-      dv = E.transpose() * (dv_parent + cross(dw_parent, p));
+      dw = rotate_transpose(E, dw_parent);
+      dv = rotate_transpose(E, Vector3<T>(dv_parent + cross(dw_parent, p)));
     } else {
-      dv = E.transpose() * dv_parent;  // ω = v = dω = 0 along the whole chain
+      dv = rotate_transpose(E, dv_parent);  // ω = v = dω = 0 along the whole chain
     }
     if constexpr (kVelocity) {
       const T qdi = (*qd)[i];
       // S q̇ and the velocity-product term v_i × (S q̇) of the spatial acceleration.
-      if (revolute) {
+      if (revolute && model.joint_cache(i).axis_is_z) {
+        // a = e_z: x × e_z = (x_y, −x_x, 0).
+        w[2] += qdi;
+        dw[0] += qdi * w[1];
+        dw[1] -= qdi * w[0];
+        dv[0] += qdi * v[1];
+        dv[1] -= qdi * v[0];
+      } else if (revolute) {
         w += qdi * a;
         dw += qdi * cross(w, a);
         dv += qdi * cross(v, a);
@@ -84,14 +92,14 @@ inline const JointVector<T, N>& rnea_sweep(const Model<T, N>& model,
     const SpatialInertia<T>& I = body.inertia;
     Vector3<T> moment, force;
     if constexpr (kVelocity || kAcceleration) {
-      moment = I.rotational * dw + cross(I.first_moment, dv);
+      moment = rotate(I.rotational, dw) + cross(I.first_moment, dv);
       force = I.mass * dv - cross(I.first_moment, dw);
     } else {
       moment = cross(I.first_moment, dv);
       force = I.mass * dv;
     }
     if constexpr (kVelocity) {
-      const Vector3<T> angular_momentum = I.rotational * w + cross(I.first_moment, v);
+      const Vector3<T> angular_momentum = rotate(I.rotational, w) + cross(I.first_moment, v);
       const Vector3<T> linear_momentum = I.mass * v - cross(I.first_moment, w);
       moment += cross(w, angular_momentum) + cross(v, linear_momentum);
       force += cross(w, linear_momentum);
@@ -125,9 +133,9 @@ inline const JointVector<T, N>& rnea_sweep(const Model<T, N>& model,
     data.tau[i] = body.type == JointType::revolute ? body.axis.dot(data.moment[k])
                                                    : body.axis.dot(data.force[k]);
     if (i > 0) {
-      const Vector3<T> f = data.rotation[k] * data.force[k];
+      const Vector3<T> f = rotate(data.rotation[k], data.force[k]);
       data.force[k - 1] += f;
-      data.moment[k - 1] += data.rotation[k] * data.moment[k] + cross(data.translation[k], f);
+      data.moment[k - 1] += rotate(data.rotation[k], data.moment[k]) + cross(data.translation[k], f);
     }
   }
   return data.tau;

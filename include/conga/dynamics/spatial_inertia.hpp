@@ -76,16 +76,24 @@ struct SpatialInertia {
 
   /// This inertia (given about frame B, in B's axes) expressed about frame A, where B has
   /// orientation R and origin p in A (A_T_B = (R, p)).
-  /// h_A = R h + m p;  Ī_A = R Ī Rᵀ − m[p]×[p]× − [p]×[R h]× − [R h]×[p]×.
+  /// h_A = R h + m p;  Ī_A = R Ī Rᵀ − m[p]×[p]× − [p]×[R h]× − [R h]×[p]×, evaluated with
+  /// [a]×[b]× = b aᵀ − (a·b) 1 as  R Ī Rᵀ + (m|p|² + 2 p·Rh) 1 − h_A pᵀ − p (R h)ᵀ  (symmetric; the
+  /// upper triangle is computed and mirrored: the CRBA's hot spot).
   SpatialInertia transformed(const Matrix3<T>& R, const Vector3<T>& p) const {
     SpatialInertia out;
     out.mass = mass;
-    const Vector3<T> h = R * first_moment;
+    const Vector3<T> h = detail::rotate(R, first_moment);
     out.first_moment = h + mass * p;
-    const Matrix3<T> P = detail::skew(p);
-    const Matrix3<T> H = detail::skew(h);
-    const Matrix3<T> PH = P * H;
-    out.rotational = R * rotational * R.transpose() - mass * (P * P) - PH - PH.transpose();
+    const Matrix3<T> RI = detail::multiply(R, rotational);
+    const T shift = mass * p.squaredNorm() + T(2) * p.dot(h);
+    for (int r = 0; r < 3; ++r)
+      for (int c = r; c < 3; ++c) {
+        T v = RI(r, 0) * R(c, 0) + RI(r, 1) * R(c, 1) + RI(r, 2) * R(c, 2) -
+              out.first_moment[r] * p[c] - p[r] * h[c];
+        if (r == c) v += shift;
+        out.rotational(r, c) = v;
+        out.rotational(c, r) = v;
+      }
     return out;
   }
 
