@@ -1,6 +1,7 @@
 // The translation unit whose compile time docs/benchmarks.md reports for the kinematics module:
 // it includes <conga/kinematics.hpp> and the built-in Panda, and evaluates the forward kinematics
-// with both Jacobians once (scripts/measure_compile_time.sh benchmarks/kinematics/compile_time_panda.cpp).
+// with both Jacobians once (scripts/measure_compile_time.sh
+// benchmarks/kinematics/compile_time_panda.cpp).
 #include <conga/kinematics.hpp>
 #include <conga/robots/franka_panda.hpp>
 #include <cstdio>

@@ -51,10 +51,10 @@ constexpr int kConfigurations = 64;
 struct Origin {
   double x, y, z, roll;
 };
-constexpr Origin kOrigins[7] = {{0, 0, 0.333, 0},         {0, 0, 0, -kPi / 2},
-                                {0, -0.316, 0, kPi / 2},   {0.0825, 0, 0, kPi / 2},
-                                {-0.0825, 0.384, 0, -kPi / 2}, {0, 0, 0, kPi / 2},
-                                {0.088, 0, 0, kPi / 2}};
+constexpr Origin kOrigins[7] = {
+    {0, 0, 0.333, 0},        {0, 0, 0, -kPi / 2},           {0, -0.316, 0, kPi / 2},
+    {0.0825, 0, 0, kPi / 2}, {-0.0825, 0.384, 0, -kPi / 2}, {0, 0, 0, kPi / 2},
+    {0.088, 0, 0, kPi / 2}};
 
 /// link7 → TCP as a rotation matrix and translation.
 Eigen::Isometry3d link7_to_tcp() {
@@ -151,7 +151,8 @@ BENCHMARK(conga_everything);
 void conga_fk_end_effector_dynamic(benchmark::State& state) {
   const conga::Chain<double> panda = conga::robots::franka_panda().cast<double, Eigen::Dynamic>();
   std::array<Eigen::VectorXd, kConfigurations> configs;
-  for (int i = 0; i < kConfigurations; ++i) configs[static_cast<std::size_t>(i)] = configurations()[static_cast<std::size_t>(i)];
+  for (int i = 0; i < kConfigurations; ++i)
+    configs[static_cast<std::size_t>(i)] = configurations()[static_cast<std::size_t>(i)];
   std::size_t k = 0;
   for (auto _ : state) {
     const conga::Motor<double> M = panda.end_effector(configs[k]);
@@ -179,9 +180,10 @@ KDL::Chain make_kdl_panda() {
   const Eigen::Matrix3d R = tcp.linear();
   chain.addSegment(KDL::Segment(
       KDL::Joint(KDL::Joint::RotZ),
-      KDL::Frame(KDL::Rotation(R(0, 0), R(0, 1), R(0, 2), R(1, 0), R(1, 1), R(1, 2), R(2, 0),
-                               R(2, 1), R(2, 2)),
-                 KDL::Vector(tcp.translation().x(), tcp.translation().y(), tcp.translation().z()))));
+      KDL::Frame(
+          KDL::Rotation(R(0, 0), R(0, 1), R(0, 2), R(1, 0), R(1, 1), R(1, 2), R(2, 0), R(2, 1),
+                        R(2, 2)),
+          KDL::Vector(tcp.translation().x(), tcp.translation().y(), tcp.translation().z()))));
   return chain;
 }
 
@@ -266,9 +268,8 @@ PinocchioPanda make_pinocchio_panda() {
                               "panda_joint" + std::to_string(i + 1));
   }
   const Eigen::Isometry3d tcp = link7_to_tcp();
-  p.tcp = p.model.addFrame(pinocchio::Frame("panda_hand_tcp", parent,
-                                            SE3(tcp.linear(), tcp.translation()),
-                                            pinocchio::OP_FRAME));
+  p.tcp = p.model.addFrame(pinocchio::Frame(
+      "panda_hand_tcp", parent, SE3(tcp.linear(), tcp.translation()), pinocchio::OP_FRAME));
   return p;
 }
 
@@ -326,7 +327,8 @@ bool peers_agree() {
   for (int c = 0; c < 4; ++c) {
     const Eigen::Matrix<double, 7, 1>& q = configurations()[static_cast<std::size_t>(c)];
     conga::Chain<double, 7>::GeometricJacobian J;
-    const Eigen::Matrix4d X = conga::to_matrix(panda.end_effector(q, &J, conga::JacobianFrame::world_aligned));
+    const Eigen::Matrix4d X =
+        conga::to_matrix(panda.end_effector(q, &J, conga::JacobianFrame::world_aligned));
     (void)X;
     (void)J;
 #if defined(CONGA_HAVE_KDL)

@@ -14,7 +14,7 @@
 #include <conga/render.hpp>
 #endif
 
-#include "common/experiment.hpp"
+#include "experiment.hpp"
 
 namespace conga::examples {
 

@@ -21,8 +21,10 @@
 #include <string>
 #include <vector>
 
-#include "common/experiment.hpp"
-#include "common/figure.hpp"
+// Relative includes, so that a benchmark or test can include this header without examples/ on
+// its include path.
+#include "../common/experiment.hpp"
+#include "../common/figure.hpp"
 
 namespace conga::examples {
 

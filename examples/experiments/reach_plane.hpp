@@ -18,8 +18,10 @@
 #include <utility>
 #include <vector>
 
-#include "common/experiment.hpp"
-#include "common/figure.hpp"
+// Relative includes, so that a benchmark or test can include this header without examples/ on
+// its include path.
+#include "../common/experiment.hpp"
+#include "../common/figure.hpp"
 
 namespace conga::examples {
 
@@ -74,6 +76,28 @@ inline optim::Options reach_plane_options() {
   return options;
 }
 
+/// The individual (false: Π ∧ X1 and Π ∧ X2 stacked) or cooperative (true: Π × P) problem of
+/// Fig. 2, joint limits as bounds; the terms share one workspace of `system`.
+inline Problem reach_plane_problem(const System& system, const PlaneTask& task, bool cooperative) {
+  const Plane<double> plane_opns =
+      plane(std::array{task.normal.x(), task.normal.y(), task.normal.z()}, task.distance);
+  auto workspace = cdts::make_workspace(system);
+  Problem problem;
+  if (cooperative) {
+    const cdts::ContainmentResidual pair_on_plane(workspace, plane_opns);
+    problem.add_residual(pair_on_plane.rows(), pair_on_plane, 1.0, "plane x P");
+  } else {
+    const cdts::PrimitiveReachingResidual arm1_on_plane(workspace, cdts::Motion::arm1, plane_opns,
+                                                        origin<double>());
+    const cdts::PrimitiveReachingResidual arm2_on_plane(workspace, cdts::Motion::arm2, plane_opns,
+                                                        origin<double>());
+    problem.add_residual(arm1_on_plane.rows(), arm1_on_plane, 1.0, "plane ^ X1");
+    problem.add_residual(arm2_on_plane.rows(), arm2_on_plane, 1.0, "plane ^ X2");
+  }
+  problem.set_bounds(system.lower_limits(), system.upper_limits());
+  return problem;
+}
+
 /// Solves the individual (false) or cooperative (true) problem of Fig. 2 from q0.
 inline ReachPlaneSolution solve_reach_plane(const System& system,
                                             const Configuration& q0,
@@ -81,22 +105,7 @@ inline ReachPlaneSolution solve_reach_plane(const System& system,
                                             bool cooperative,
                                             SolverBackend backend,
                                             const optim::Options& options = reach_plane_options()) {
-  const Plane<double> plane_opns =
-      plane(std::array{task.normal.x(), task.normal.y(), task.normal.z()}, task.distance);
-  auto workspace = cdts::make_workspace(system);
-  Problem problem;
-  const cdts::PrimitiveReachingResidual arm1_on_plane(workspace, cdts::Motion::arm1, plane_opns,
-                                                      origin<double>());
-  const cdts::PrimitiveReachingResidual arm2_on_plane(workspace, cdts::Motion::arm2, plane_opns,
-                                                      origin<double>());
-  const cdts::ContainmentResidual pair_on_plane(workspace, plane_opns);
-  if (cooperative) {
-    problem.add_residual(pair_on_plane.rows(), pair_on_plane, 1.0, "plane x P");
-  } else {
-    problem.add_residual(arm1_on_plane.rows(), arm1_on_plane, 1.0, "plane ^ X1");
-    problem.add_residual(arm2_on_plane.rows(), arm2_on_plane, 1.0, "plane ^ X2");
-  }
-  problem.set_bounds(system.lower_limits(), system.upper_limits());
+  const Problem problem = reach_plane_problem(system, task, cooperative);
   ReachPlaneSolution solution;
   solution.q = q0;
   solution.summary = solve(backend, problem, solution.q, options);

@@ -24,8 +24,10 @@
 #include <string>
 #include <vector>
 
-#include "common/experiment.hpp"
-#include "common/figure.hpp"
+// Relative includes, so that a benchmark or test can include this header without examples/ on
+// its include path.
+#include "../common/experiment.hpp"
+#include "../common/figure.hpp"
 
 namespace conga::examples {
 
@@ -114,18 +116,27 @@ inline optim::Options reach_point_options() {
   return optim::Options{};
 }
 
-/// Solves eq. 22 (as minimal joint change subject to X_t ∧ P = 0) for one target from q0.
-inline ReachPointRun solve_reach_point(const System& system,
-                                       const Configuration& q0,
-                                       const Eigen::Vector3d& target,
-                                       SolverBackend backend,
-                                       const optim::Options& options = reach_point_options()) {
+/// Eq. 22 as posed here: min ½‖q − q0‖² subject to (X_t ∧ P) / |x1 − x2| = 0, joint limits as
+/// bounds. The problem's terms share one workspace of `system` (owned through them).
+inline Problem reach_point_problem(const System& system,
+                                   const Configuration& q0,
+                                   const Eigen::Vector3d& target) {
   auto workspace = cdts::make_workspace(system);
   const SeparatedReachingResidual reach(workspace, target);
   Problem problem;
   problem.add_residual(14, joint_change_residual(q0), 1.0, "joint change");
   problem.add_constraint(reach.rows(), reach, "X_target ^ P / |x1 - x2|");
   problem.set_bounds(system.lower_limits(), system.upper_limits());
+  return problem;
+}
+
+/// Solves eq. 22 (reach_point_problem) for one target from q0.
+inline ReachPointRun solve_reach_point(const System& system,
+                                       const Configuration& q0,
+                                       const Eigen::Vector3d& target,
+                                       SolverBackend backend,
+                                       const optim::Options& options = reach_point_options()) {
+  const Problem problem = reach_point_problem(system, q0, target);
 
   ReachPointRun run;
   run.target = target;

@@ -61,5 +61,22 @@ TEST(ContainmentResidual, VanishesExactlyWhenThePrimitivePassesThroughBothEndEff
   }
 }
 
+TEST(ContainmentResidual, BadArgumentsGiveClearErrors) {
+  auto ws = cdts::make_workspace(test::panda_system());
+  Circle<double> zero;
+  for (auto& c : zero.c) c = 0.0;
+  EXPECT_THROW(cdts::ContainmentResidual(ws, zero), std::invalid_argument);
+  Circle<double> nan = circle(std::array<double, 3>{0, 0, 1}, std::array<double, 3>{0, 0, 1}, 0.3);
+  nan[2] = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(cdts::ContainmentResidual(ws, nan), std::invalid_argument);
+  EXPECT_THROW(cdts::ContainmentResidual(cdts::SharedWorkspace<double, 7, 7>{}, nan),
+               std::invalid_argument);
+  try {
+    cdts::ContainmentResidual bad(ws, zero);
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("ContainmentResidual"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace conga

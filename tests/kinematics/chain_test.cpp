@@ -44,7 +44,8 @@ ChainDefinition<double> random_seven_revolute(unsigned seed) {
 /// Finite-difference geometric Jacobian of the end effector: linear = ∂t/∂q, angular from
 /// (∂R/∂q) Rᵀ; both rotated into the body frame when asked.
 template <class C>
-Eigen::MatrixXd numeric_geometric_jacobian(const C& chain, const Eigen::VectorXd& q,
+Eigen::MatrixXd numeric_geometric_jacobian(const C& chain,
+                                           const Eigen::VectorXd& q,
                                            JacobianFrame frame) {
   const double h = 1e-6;
   Eigen::MatrixXd J(6, chain.dof());
@@ -99,7 +100,8 @@ TEST(Chain, FoldsFixedJointsAndKeepsTheirFrames) {
   EXPECT_EQ(chain.frames()[static_cast<std::size_t>(weld)].body, 3);
   EXPECT_EQ(chain.frame_index("nothing"), -1);
   // The folded fixed origin now sits in joint 4's origin.
-  EXPECT_NEAR((as_eigen(chain.joint(4).origin) - as_eigen(eval(def.joints[4].origin * def.joints[5].origin)))
+  EXPECT_NEAR((as_eigen(chain.joint(4).origin) -
+               as_eigen(eval(def.joints[4].origin * def.joints[5].origin)))
                   .norm(),
               0.0, 1e-15);
 }
@@ -203,7 +205,8 @@ TEST(Chain, EvaluateEqualsTheSeparateCalls) {
   }
   // Nothing requested: only the motor.
   chain.evaluate(Eigen::Matrix<double, 7, 1>::Zero(), kin, {false, false, false});
-  EXPECT_EQ(as_eigen(kin.end_effector), as_eigen(chain.end_effector(Eigen::Matrix<double, 7, 1>::Zero())));
+  EXPECT_EQ(as_eigen(kin.end_effector),
+            as_eigen(chain.end_effector(Eigen::Matrix<double, 7, 1>::Zero())));
 }
 
 TEST(Chain, FixedAndDynamicSizesAgree) {
@@ -371,8 +374,8 @@ TEST(Chain, FixedJointInertialsMergeIntoTheCarryingLink) {
   link.inertia = Eigen::Matrix3d::Identity() * 0.1;
   LinkInertial<double> payload;
   payload.mass = 1.0;
-  def.joints.push_back(Joint<double>::revolute("a", identity_motor<double>(),
-                                               Eigen::Vector3d::UnitZ(), {}, link));
+  def.joints.push_back(
+      Joint<double>::revolute("a", identity_motor<double>(), Eigen::Vector3d::UnitZ(), {}, link));
   def.joints.push_back(
       Joint<double>::fixed("w", translator(0.3, 0.0, 0.0) * identity_motor<double>(), payload));
   def.joints.push_back(Joint<double>::fixed("before", identity_motor<double>(), payload));

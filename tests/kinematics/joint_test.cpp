@@ -13,7 +13,9 @@
 namespace conga {
 namespace {
 
-Eigen::VectorXd coefficients(const Motor<double>& M) { return as_eigen(M); }
+Eigen::VectorXd coefficients(const Motor<double>& M) {
+  return as_eigen(M);
+}
 
 TEST(Joint, RevoluteMotionIsTheRotorAboutTheAxis) {
   const Eigen::Vector3d n = Eigen::Vector3d(1, -2, 0.5).normalized();
@@ -36,7 +38,8 @@ TEST(Joint, PrismaticMotionIsTheTranslatorAlongTheAxis) {
 TEST(Joint, TransformIsOriginThenMotion) {
   const Motor<double> origin = motor(rotor(0.0, 1.0, 1.0, 0.8), 0.1, -0.2, 0.3);
   const auto j = Joint<double>::revolute("r", origin, Eigen::Vector3d(0, 0, 1));
-  const Eigen::Isometry3d expected = to_isometry(origin) * Eigen::AngleAxisd(0.5, Eigen::Vector3d::UnitZ());
+  const Eigen::Isometry3d expected =
+      to_isometry(origin) * Eigen::AngleAxisd(0.5, Eigen::Vector3d::UnitZ());
   EXPECT_LT((to_isometry(j.transform(0.5)).matrix() - expected.matrix()).norm(), 1e-15);
   const auto f = Joint<double>::fixed("f", origin);
   EXPECT_EQ(as_eigen(f.transform(1.0)), as_eigen(origin));
@@ -55,8 +58,8 @@ TEST(Joint, DerivativeOfTheMotionIsMotionTimesGenerator) {
       x << q;
       const Eigen::MatrixXd numeric = test::central_difference(
           [&](const Eigen::VectorXd& v) { return coefficients(j.transform(v[0])); }, x);
-      EXPECT_TRUE(test::jacobian_near(as_eigen(analytic), numeric, 1e-9,
-                                      std::string(to_string(type))));
+      EXPECT_TRUE(
+          test::jacobian_near(as_eigen(analytic), numeric, 1e-9, std::string(to_string(type))));
     }
   }
   EXPECT_EQ(as_eigen(Joint<double>::fixed("f", identity_motor<double>()).generator()).norm(), 0.0);

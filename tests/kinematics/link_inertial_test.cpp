@@ -36,7 +36,8 @@ TEST(LinkInertial, CombineEqualsTheUnionOfPointClouds) {
   std::mt19937 rng(1);
   std::uniform_real_distribution<double> u(-0.5, 0.5), mass(0.1, 2.0);
   std::vector<std::pair<double, Eigen::Vector3d>> a, b, b_in_a;
-  const Eigen::Matrix3d R = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+  const Eigen::Matrix3d R =
+      Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
   const Eigen::Vector3d p(0.3, -0.1, 0.2);
   for (int i = 0; i < 5; ++i) a.push_back({mass(rng), Eigen::Vector3d(u(rng), u(rng), u(rng))});
   for (int i = 0; i < 4; ++i) {
@@ -54,7 +55,8 @@ TEST(LinkInertial, CombineEqualsTheUnionOfPointClouds) {
   EXPECT_LT((merged.inertia - expected.inertia).norm(), 1e-14);
   // The motor overload: the same pose as a motor.
   const Eigen::Quaterniond r(R);
-  const Motor<double> a_from_b = motor(rotor_from_quaternion(r.w(), r.x(), r.y(), r.z()), p[0], p[1], p[2]);
+  const Motor<double> a_from_b =
+      motor(rotor_from_quaternion(r.w(), r.x(), r.y(), r.z()), p[0], p[1], p[2]);
   const LinkInertial<double> again = combine(from_cloud(a), from_cloud(b), a_from_b);
   EXPECT_LT((again.inertia - expected.inertia).norm(), 1e-14);
   EXPECT_LT((again.com - expected.com).norm(), 1e-14);
@@ -71,7 +73,8 @@ TEST(LinkInertial, MasslessBodiesStayMassless) {
   one.mass = 2.0;
   one.com = Eigen::Vector3d(0.1, 0, 0);
   one.inertia = Eigen::Matrix3d::Identity();
-  const LinkInertial<double> same = combine(one, none, Eigen::Matrix3d::Identity(), Eigen::Vector3d(5, 5, 5));
+  const LinkInertial<double> same =
+      combine(one, none, Eigen::Matrix3d::Identity(), Eigen::Vector3d(5, 5, 5));
   EXPECT_EQ(same.mass, 2.0);
   EXPECT_LT((same.com - one.com).norm(), 1e-15);
   EXPECT_LT((same.inertia - one.inertia).norm(), 1e-15);

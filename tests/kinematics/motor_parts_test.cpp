@@ -15,7 +15,8 @@ TEST(MotorParts, RotationAndTranslationMatchToIsometry) {
   std::mt19937 rng(2);
   std::uniform_real_distribution<double> u(-1, 1);
   for (int i = 0; i < 100; ++i) {
-    const Motor<double> M = motor(rotor(u(rng), u(rng), u(rng), 3 * u(rng)), u(rng), u(rng), u(rng));
+    const Motor<double> M =
+        motor(rotor(u(rng), u(rng), u(rng), 3 * u(rng)), u(rng), u(rng), u(rng));
     const Eigen::Isometry3d X = to_isometry(M);
     EXPECT_LT((kinematics_detail::rotation_of(M) - X.linear()).norm(), 1e-15);
     EXPECT_LT((kinematics_detail::translation_of(M) - X.translation()).norm(), 1e-15);

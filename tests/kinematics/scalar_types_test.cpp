@@ -33,8 +33,8 @@ ChainDefinition<double> seven_joint_definition() {
   JointLimits<double> lim;
   lim.lower = -2;
   lim.upper = 2;
-  def.joints.push_back(Joint<double>::revolute("extra", test::random_motor(rng),
-                                               test::random_unit(rng), lim));
+  def.joints.push_back(
+      Joint<double>::revolute("extra", test::random_motor(rng), test::random_unit(rng), lim));
   return def;
 }
 
@@ -57,12 +57,14 @@ TEST(ScalarTypes, FloatAgreesWithDouble) {
     const Motor<float> Mf = chain_f.end_effector(Eigen::Matrix<float, 7, 1>(q.cast<float>()), &Jf);
     for (int k = 0; k < 8; ++k) EXPECT_NEAR(Mf[k], M[k], 2e-5);
     EXPECT_LT((Jf.cast<double>() - J).cwiseAbs().maxCoeff(), 2e-5);
-    EXPECT_LT((chain_f.geometric_jacobian(Eigen::Matrix<float, 7, 1>(q.cast<float>()), JacobianFrame::body)
-                   .cast<double>() -
-               chain.geometric_jacobian(q, JacobianFrame::body))
-                  .cwiseAbs()
-                  .maxCoeff(),
-              2e-5);
+    EXPECT_LT(
+        (chain_f
+             .geometric_jacobian(Eigen::Matrix<float, 7, 1>(q.cast<float>()), JacobianFrame::body)
+             .cast<double>() -
+         chain.geometric_jacobian(q, JacobianFrame::body))
+            .cwiseAbs()
+            .maxCoeff(),
+        2e-5);
   }
 }
 

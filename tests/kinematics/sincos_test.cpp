@@ -63,8 +63,9 @@ TEST(Sincos, LargeAndNonFiniteArgumentsFallBack) {
     EXPECT_NEAR(s, std::sin(x), 1e-9) << x;
     EXPECT_NEAR(c, std::cos(x), 1e-9) << x;
   }
-  for (double x : {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity(),
-                   -std::numeric_limits<double>::infinity()}) {
+  for (double x :
+       {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity(),
+        -std::numeric_limits<double>::infinity()}) {
     double s = 0, c = 0;
     kinematics_detail::sincos(x, s, c);
     EXPECT_TRUE(std::isnan(s) && std::isnan(c)) << x;

@@ -31,8 +31,8 @@ inline ChainDefinition<double> random_six_joint_definition(unsigned seed) {
   def.name = "random6";
   def.base_link = "root";
   def.base = random_motor(rng, 1.0);
-  const JointType types[6] = {JointType::revolute, JointType::prismatic, JointType::revolute,
-                              JointType::prismatic, JointType::revolute, JointType::revolute};
+  const JointType types[6] = {JointType::revolute,  JointType::prismatic, JointType::revolute,
+                              JointType::prismatic, JointType::revolute,  JointType::revolute};
   for (int i = 0; i < 6; ++i) {
     Eigen::Vector3d axis = random_unit(rng) * 1.7;  // not unit: the chain normalises
     if (i == 2) axis = -Eigen::Vector3d::UnitZ();

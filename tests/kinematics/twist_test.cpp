@@ -33,11 +33,13 @@ TEST(Twist, DerivativeOfAKnownMotionGivesItsTwist) {
     const double h = 1e-6;
     Motor<double> dM;
     for (int k = 0; k < 8; ++k) dM[k] = (path(h)[k] - path(-h)[k]) / (2 * h);
-    const Eigen::Matrix<double, 6, 1> world = twist_from_motor_derivative(M0, dM, JacobianFrame::world_aligned);
+    const Eigen::Matrix<double, 6, 1> world =
+        twist_from_motor_derivative(M0, dM, JacobianFrame::world_aligned);
     EXPECT_LT((world.head<3>() - v).norm(), 1e-8);
     EXPECT_LT((world.tail<3>() - w).norm(), 1e-8);
     const Eigen::Matrix3d R0 = kinematics_detail::rotation_of(M0);
-    const Eigen::Matrix<double, 6, 1> body = twist_from_motor_derivative(M0, dM, JacobianFrame::body);
+    const Eigen::Matrix<double, 6, 1> body =
+        twist_from_motor_derivative(M0, dM, JacobianFrame::body);
     EXPECT_LT((body.head<3>() - R0.transpose() * v).norm(), 1e-8);
     EXPECT_LT((body.tail<3>() - R0.transpose() * w).norm(), 1e-8);
     for (JacobianFrame frame : {JacobianFrame::world_aligned, JacobianFrame::body}) {

@@ -17,7 +17,9 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-TEST(Options, DefaultsAreValid) { EXPECT_TRUE(Options{}.is_valid()); }
+TEST(Options, DefaultsAreValid) {
+  EXPECT_TRUE(Options{}.is_valid());
+}
 
 TEST(Options, EveryOutOfRangeFieldIsInvalid) {
   struct Case {
@@ -41,6 +43,8 @@ TEST(Options, EveryOutOfRangeFieldIsInvalid) {
       {"max_damping 0", [](Options& o) { o.max_damping = 0.0; }},
       {"min_diagonal > max_diagonal", [](Options& o) { o.min_diagonal = 1e40; }},
       {"max_diagonal NaN", [](Options& o) { o.max_diagonal = kNaN; }},
+      {"min_relative_diagonal < 0", [](Options& o) { o.min_relative_diagonal = -0.1; }},
+      {"min_relative_diagonal > 1", [](Options& o) { o.min_relative_diagonal = 1.5; }},
       {"min_relative_decrease 0", [](Options& o) { o.min_relative_decrease = 0.0; }},
       {"min_relative_decrease 1", [](Options& o) { o.min_relative_decrease = 1.0; }},
       {"max_invalid_steps 0", [](Options& o) { o.max_invalid_steps = 0; }},

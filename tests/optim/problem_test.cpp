@@ -120,11 +120,11 @@ TEST(Problem, RefusingTermStopsTheEvaluation) {
     r[0] = 1.0;
     return false;
   });
-  p.add_residual(1, [&later_calls](const Eigen::VectorXd&, ValueRef r,
-                                   JacobianRef<Eigen::Dynamic>*) {
-    ++later_calls;
-    r[0] = 0.0;
-  });
+  p.add_residual(1,
+                 [&later_calls](const Eigen::VectorXd&, ValueRef r, JacobianRef<Eigen::Dynamic>*) {
+                   ++later_calls;
+                   r[0] = 0.0;
+                 });
   Eigen::VectorXd r(2);
   EXPECT_FALSE(p.evaluate_residuals(Eigen::Vector2d(0, 0), r, nullptr));
   EXPECT_EQ(later_calls, 0);
@@ -134,7 +134,8 @@ TEST(Problem, RefusingTermStopsTheEvaluation) {
 TEST(Problem, CheckStartNamesWhatIsWrong) {
   Problem<> p(3);
   EXPECT_EQ(p.check_start(Eigen::VectorXd::Zero(3)), "problem has no terms");
-  p.add_residual(3, [](const Eigen::VectorXd& q, ValueRef r, JacobianRef<Eigen::Dynamic>*) { r = q; });
+  p.add_residual(3,
+                 [](const Eigen::VectorXd& q, ValueRef r, JacobianRef<Eigen::Dynamic>*) { r = q; });
   EXPECT_TRUE(p.check_start(Eigen::VectorXd::Zero(3)).empty());
   EXPECT_EQ(p.check_start(Eigen::VectorXd::Zero(4)), "start point has the wrong size");
   EXPECT_EQ(p.check_start(Eigen::Vector3d(0, kNaN, 0)), "start point is not finite");

@@ -36,8 +36,8 @@ TEST(DualPandaRig, ArmsAreMountedPandas) {
   EXPECT_LT((to_matrix(rig.arm1.end_effector(q)) - expected1).cwiseAbs().maxCoeff(), 1e-14);
   EXPECT_LT((to_matrix(rig.arm2.end_effector(q)) - expected2).cwiseAbs().maxCoeff(), 1e-14);
   EXPECT_EQ(rig.arm1.tool_name(), "panda_hand_tcp");
-  const auto flange_rig = robots::dual_panda_rig(robots::PandaEndEffector::flange,
-                                                 robots::PandaVariant::arm_only);
+  const auto flange_rig =
+      robots::dual_panda_rig(robots::PandaEndEffector::flange, robots::PandaVariant::arm_only);
   EXPECT_EQ(flange_rig.arm2.tool_name(), "panda_link8");
   const auto float_rig = robots::dual_panda_rig<float>();
   EXPECT_FLOAT_EQ(float_rig.base2()[5], -0.25f);  // T = 1 − ½ t e∞, t_y = 0.5

@@ -103,9 +103,9 @@ TEST_P(PandaOracle, PosesAndWorldAlignedJacobiansMatchPinocchio) {
 
 TEST_P(PandaOracle, MovingMassMatches) {
   const std::string variant_name = GetParam();
-  const Chain<double, 7> chain = franka_panda(
-      PandaEndEffector::tcp,
-      variant_name == "arm_hand" ? PandaVariant::arm_hand : PandaVariant::arm_only);
+  const Chain<double, 7> chain =
+      franka_panda(PandaEndEffector::tcp,
+                   variant_name == "arm_hand" ? PandaVariant::arm_hand : PandaVariant::arm_only);
   double mass = 0;
   for (const auto& j : chain.joints()) mass += j.inertial.mass;
   EXPECT_NEAR(mass, oracle()["variants"][variant_name]["total_moving_mass"].get<double>(), 1e-12);
@@ -120,11 +120,12 @@ TEST(FrankaPanda, NamesFramesAndHome) {
   EXPECT_EQ(panda.tool_name(), "panda_hand_tcp");
   EXPECT_EQ(panda.joint_names()[0], "panda_joint1");
   EXPECT_EQ(panda.link_names()[6], "panda_link7");
-  for (const char* f : {"panda_link8", "panda_hand", "panda_hand_tcp", "panda_leftfinger",
-                        "panda_rightfinger"})
+  for (const char* f :
+       {"panda_link8", "panda_hand", "panda_hand_tcp", "panda_leftfinger", "panda_rightfinger"})
     EXPECT_GE(panda.frame_index(f), 0) << f;
-  EXPECT_EQ(franka_panda(PandaEndEffector::tcp, PandaVariant::arm_only).frame_index("panda_leftfinger"),
-            -1);
+  EXPECT_EQ(
+      franka_panda(PandaEndEffector::tcp, PandaVariant::arm_only).frame_index("panda_leftfinger"),
+      -1);
   // §2: at q_home the flange is at (0.30689, 0, 0.59028), the TCP at (0.30689, 0, 0.48688) with
   // its z axis pointing straight down.
   const auto q = robots::franka_panda_home();
@@ -159,7 +160,8 @@ TEST(FrankaPanda, LimitsAreTheFciTable) {
 /// Spatial inertia 6×6 about the frame origin, [m·1, −m[c]×; m[c]×, I_c − m[c]×²], of an
 /// inertial given in a frame with pose (R, p) relative to the target frame: an independent way
 /// to add rigid bodies.
-Eigen::Matrix<double, 6, 6> spatial(const LinkInertial<double>& I, const Eigen::Matrix3d& R,
+Eigen::Matrix<double, 6, 6> spatial(const LinkInertial<double>& I,
+                                    const Eigen::Matrix3d& R,
                                     const Eigen::Vector3d& p) {
   const Eigen::Vector3d c = R * I.com + p;
   Eigen::Matrix3d C;
@@ -185,7 +187,8 @@ TEST(FrankaPanda, InertialsAreSetAAndTheHandIsMergedIntoLinkSeven) {
     EXPECT_EQ(arm.joint(i).inertial.inertia, hand.joint(i).inertial.inertia);
   }
   // Link 7 + hand (flange · RotZ(−π/4)) + two fingers 0.0584 up the hand's z axis.
-  const Eigen::Matrix3d Rz = Eigen::AngleAxisd(-EIGEN_PI / 4, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const Eigen::Matrix3d Rz =
+      Eigen::AngleAxisd(-EIGEN_PI / 4, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   const Eigen::Vector3d flange(0, 0, 0.107);
   LinkInertial<double> hand_body, finger;
   hand_body.mass = 0.73;
@@ -224,16 +227,17 @@ TEST(FrankaPanda, JacobiansMatchCentralDifferencesInsideAndAtTheLimits) {
     }
     for (std::size_t c = 0; c < configs.size(); ++c) {
       const Eigen::VectorXd q = configs[c];
-      const std::string what = "ee " + std::to_string(static_cast<int>(ee)) + " config " +
-                               std::to_string(c);
+      const std::string what =
+          "ee " + std::to_string(static_cast<int>(ee)) + " config " + std::to_string(c);
       Chain<double, 7>::MotorJacobian J_m_q;
       (void)panda.end_effector(q, &J_m_q);
-      EXPECT_TRUE(test::jacobian_near(
-          J_m_q,
-          test::central_difference(
-              [&](const Eigen::VectorXd& x) { return Eigen::VectorXd(as_eigen(panda.end_effector(x))); },
-              q),
-          1e-7, what + " motor"));
+      EXPECT_TRUE(test::jacobian_near(J_m_q,
+                                      test::central_difference(
+                                          [&](const Eigen::VectorXd& x) {
+                                            return Eigen::VectorXd(as_eigen(panda.end_effector(x)));
+                                          },
+                                          q),
+                                      1e-7, what + " motor"));
       // Geometric: linear part = ∂t/∂q; angular part from ∂R/∂q Rᵀ (world) or Rᵀ ∂R/∂q (body).
       const Eigen::Isometry3d X = to_isometry(panda.end_effector(q));
       const Eigen::MatrixXd dt = test::central_difference(
@@ -257,8 +261,8 @@ TEST(FrankaPanda, JacobiansMatchCentralDifferencesInsideAndAtTheLimits) {
       }
       EXPECT_TRUE(test::jacobian_near(panda.geometric_jacobian(q, JacobianFrame::world_aligned),
                                       world, 1e-7, what + " world_aligned"));
-      EXPECT_TRUE(test::jacobian_near(panda.geometric_jacobian(q, JacobianFrame::body), body,
-                                      1e-7, what + " body"));
+      EXPECT_TRUE(test::jacobian_near(panda.geometric_jacobian(q, JacobianFrame::body), body, 1e-7,
+                                      what + " body"));
     }
   }
 }

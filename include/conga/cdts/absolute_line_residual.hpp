@@ -28,7 +28,9 @@ class AbsoluteLineResidual
   AbsoluteLineResidual(SharedWorkspace<T, N1, N2> workspace,
                        const Multivector<T, Primitive>& line,
                        Chart absolute_chart = Chart::decoupled)
-      : Base(std::move(workspace)), line_(line), chart_(absolute_chart) {}
+      : Base(std::move(workspace)), line_(line), chart_(absolute_chart) {
+    residual_detail::check_argument(line, "AbsoluteLineResidual", "the line");
+  }
 
   template <class R, class J>
   void evaluate(Workspace& ws, R&& r, J* J_r_q) const {

@@ -25,7 +25,9 @@ class ContainmentResidual : public Residual<ContainmentResidual<T, N1, N2, Primi
 
   ContainmentResidual(SharedWorkspace<T, N1, N2> workspace,
                       const Multivector<T, Primitive>& primitive)
-      : Base(std::move(workspace)), primitive_(primitive) {}
+      : Base(std::move(workspace)), primitive_(primitive) {
+    residual_detail::check_argument(primitive, "ContainmentResidual", "the primitive X_d");
+  }
 
   template <class R, class J>
   void evaluate(Workspace& ws, R&& r, J* J_r_q) const {

@@ -24,7 +24,9 @@ class CooperativeReachingResidual
 
   CooperativeReachingResidual(SharedWorkspace<T, N1, N2> workspace,
                               const Multivector<T, Target>& target)
-      : Base(std::move(workspace)), target_(target) {}
+      : Base(std::move(workspace)), target_(target) {
+    residual_detail::check_argument(target, "CooperativeReachingResidual", "the target");
+  }
 
   template <class R, class J>
   void evaluate(Workspace& ws, R&& r, J* J_r_q) const {

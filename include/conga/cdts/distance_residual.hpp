@@ -17,7 +17,11 @@ class EndEffectorDistanceResidual
 
   /// `distance` = d [m] (any sign; only d² enters).
   EndEffectorDistanceResidual(SharedWorkspace<T, N1, N2> workspace, const T& distance)
-      : Base(std::move(workspace)), distance_squared_(distance * distance) {}
+      : Base(std::move(workspace)), distance_squared_(distance * distance) {
+    if (!std::isfinite(kinematics_detail::value_of(distance)))
+      throw std::invalid_argument(
+          "conga::cdts::EndEffectorDistanceResidual: the distance is not finite");
+  }
 
   template <class R, class J>
   void evaluate(Workspace& ws, R&& r, J* J_r_q) const {

@@ -29,7 +29,10 @@ class LineAlignmentResidual
   LineAlignmentResidual(SharedWorkspace<T, N1, N2> workspace,
                         const Multivector<T, First>& line1,
                         const Multivector<T, Second>& line2)
-      : Base(std::move(workspace)), line1_(line1), line2_(line2) {}
+      : Base(std::move(workspace)), line1_(line1), line2_(line2) {
+    residual_detail::check_argument(line1, "LineAlignmentResidual", "line1");
+    residual_detail::check_argument(line2, "LineAlignmentResidual", "line2");
+  }
 
   template <class R, class J>
   void evaluate(Workspace& ws, R&& r, J* J_r_q) const {

@@ -32,7 +32,9 @@ class MotorTargetResidual : public Residual<MotorTargetResidual<T, N1, N2>, T, N
         motion_(motion),
         target_reverse_(reverse(target)),
         absolute_chart_(absolute_chart),
-        log_chart_(log_chart) {}
+        log_chart_(log_chart) {
+    residual_detail::check_argument(target, "MotorTargetResidual", "the target motor");
+  }
 
   template <class R, class J>
   void evaluate(Workspace& ws, R&& r, J* J_r_q) const {

@@ -34,7 +34,10 @@ class PrimitiveReachingResidual
         motion_(motion),
         target_(target),
         moved_(moved),
-        absolute_chart_(absolute_chart) {}
+        absolute_chart_(absolute_chart) {
+    residual_detail::check_argument(target, "PrimitiveReachingResidual", "the target X_d");
+    residual_detail::check_argument(moved, "PrimitiveReachingResidual", "the moved primitive X");
+  }
 
   template <class R, class J>
   void evaluate(Workspace& ws, R&& r, J* J_r_q) const {

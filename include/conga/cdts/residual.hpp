@@ -16,13 +16,16 @@
 /// returns false when the value or Jacobian has a non-finite entry. No heap allocation per call
 /// for compile-time joint counts.
 #include <Eigen/Core>
+#include <cmath>
 #include <memory>
 #include <stdexcept>
+#include <string>
 #include <utility>
 
 #include "conga/cdts/dual_arm.hpp"
 #include "conga/cdts/jacobian_products.hpp"
 #include "conga/cdts/types.hpp"
+#include "conga/kinematics/scalar.hpp"
 
 namespace conga::cdts {
 
@@ -46,6 +49,26 @@ inline void write_value(R& r, const MV& x) {
 template <class J>
 inline bool finite(const J* jacobian) {
   return jacobian == nullptr || jacobian->allFinite();
+}
+
+/// Throws std::invalid_argument naming `who` and `what` when x has a non-finite coefficient or,
+/// unless `zero_allowed`, is zero (a zero target primitive makes a residual identically zero).
+template <class T, Mask M>
+inline void check_argument(const Multivector<T, M>& x,
+                           const char* who,
+                           const char* what,
+                           bool zero_allowed = false) {
+  bool all_zero = true;
+  for (const T& c : x.c) {
+    const double v = kinematics_detail::value_of(c);
+    if (!std::isfinite(v))
+      throw std::invalid_argument(std::string("conga::cdts::") + who + ": " + what +
+                                  " has a non-finite coefficient");
+    if (v != 0.0) all_zero = false;
+  }
+  if (all_zero && !zero_allowed)
+    throw std::invalid_argument(std::string("conga::cdts::") + who + ": " + what +
+                                " is zero (the residual would vanish everywhere)");
 }
 
 }  // namespace residual_detail

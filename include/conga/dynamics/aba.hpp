@@ -116,7 +116,11 @@ inline const JointVector<T, N>& aba(const Model<T, N>& model,
     const Vector6<T>& pA = data.bias_force[k];
     Vector6<T>& U = data.joint_force_column[k];
     T D, u;
-    if (body.type == JointType::revolute) {
+    if (body.type == JointType::revolute && model.joint_cache(i).axis_is_z) {
+      U = IA.col(2);
+      D = U[2];
+      u = tau[i] - pA[2];
+    } else if (body.type == JointType::revolute) {
       U = IA.template leftCols<3>() * body.axis;
       D = body.axis.dot(U.template head<3>());
       u = tau[i] - body.axis.dot(pA.template head<3>());

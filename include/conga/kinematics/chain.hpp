@@ -76,14 +76,14 @@ struct FixedFrame {
 /// joints only, as in FixedFrame).
 template <class T>
 struct ChainDefinition {
-  std::string name;                         ///< robot name, used in error messages
-  std::string base_link = "base";           ///< name of the base link frame
-  Motor<T> base = identity_motor<T>();      ///< world → base link
-  std::vector<Joint<T>> joints;             ///< base link → … → last link
-  Motor<T> tool = identity_motor<T>();      ///< last link → end effector (after folded fixed joints)
+  std::string name;                     ///< robot name, used in error messages
+  std::string base_link = "base";       ///< name of the base link frame
+  Motor<T> base = identity_motor<T>();  ///< world → base link
+  std::vector<Joint<T>> joints;         ///< base link → … → last link
+  Motor<T> tool = identity_motor<T>();  ///< last link → end effector (after folded fixed joints)
   std::string tool_name = "end_effector";  ///< name of the end-effector frame
-  std::vector<FixedFrame<T>> frames;        ///< extra named frames
-  LinkInertial<T> base_inertial;            ///< of the base link (never moves; data only)
+  std::vector<FixedFrame<T>> frames;       ///< extra named frames
+  LinkInertial<T> base_inertial;           ///< of the base link (never moves; data only)
 };
 
 /// What `Chain::evaluate` computes besides the end-effector motor.
@@ -99,7 +99,8 @@ template <class T, int N = Eigen::Dynamic>
 struct Kinematics {
   Motor<T> end_effector = identity_motor<T>();  ///< M(q), world ← end effector
   PerJoint<Motor<T>, N> link_motors{};          ///< world ← moving link i (joint i's frame)
-  /// Column i: joint i's world screw S_i = ∂M/∂q_i · M̃, coefficients {e23, e31, e12, e1∞, e2∞, e3∞}.
+  /// Column i: joint i's world screw S_i = ∂M/∂q_i · M̃, coefficients {e23, e31, e12, e1∞, e2∞,
+  /// e3∞}.
   Eigen::Matrix<T, 6, N> joint_screws;
   Eigen::Matrix<T, 8, N> J_m_q;      ///< ∂M/∂q, rows in motor coefficient order
   Eigen::Matrix<T, 6, N> J_twist_q;  ///< geometric Jacobian, rows [linear; angular], in `frame`
@@ -134,7 +135,9 @@ class Chain {
   [[nodiscard]] const std::string& tool_name() const noexcept { return tool_name_; }
   /// The moving joints, fixed joints folded in (origins are relative to the previous moving link).
   [[nodiscard]] const Joints& joints() const noexcept { return joints_; }
-  [[nodiscard]] const Joint<T>& joint(int i) const { return joints_.at(static_cast<std::size_t>(i)); }
+  [[nodiscard]] const Joint<T>& joint(int i) const {
+    return joints_.at(static_cast<std::size_t>(i));
+  }
   [[nodiscard]] std::vector<std::string> joint_names() const;
   /// Names of the moving links (joint i moves link i).
   [[nodiscard]] std::vector<std::string> link_names() const;
@@ -233,7 +236,7 @@ class Chain {
     /// K_i = Ã_{i−1} · origin_i · A_i (K_0 without the base), as typed sparse factors.
     kinematics_detail::SparseMotor<T> stage;
     Rotor<T> alignment{{T(1), T(0), T(0), T(0)}};  ///< A_i
-    bool aligned = true;                  ///< A_i is the identity (axis = +z)
+    bool aligned = true;                           ///< A_i is the identity (axis = +z)
     bool revolute = true;
   };
 
@@ -243,13 +246,11 @@ class Chain {
   void validate_motor(const Motor<T>& M, const std::string& what) const;
   [[noreturn]] void fail(const std::string& message) const;
 
-  /// P · K_i · Z(q_i) (for i = 0: base · K_0 · Z(q_0)), given sin and cos of q_i/2. Forced inline: called once per joint in
-  /// the hot loop, and an out-of-line call returns the motor through memory.
-  CONGA_KINEMATICS_ALWAYS_INLINE Motor<T> joint_step(const Motor<T>& P,
-                                                     int i,
-                                                     const T& qi,
-                                                     const T& sin_half,
-                                                     const T& cos_half) const;
+  /// P · K_i · Z(q_i) (for i = 0: base · K_0 · Z(q_0)), given sin and cos of q_i/2. Forced inline:
+  /// called once per joint in the hot loop, and an out-of-line call returns the motor through
+  /// memory.
+  CONGA_KINEMATICS_ALWAYS_INLINE Motor<T> joint_step(
+      const Motor<T>& P, int i, const T& qi, const T& sin_half, const T& cos_half) const;
   /// The forward pass: returns M(q); fills link motors and/or screws (6×N column-major) when the
   /// pointers are non-null.
   template <class Derived>
@@ -269,7 +270,7 @@ class Chain {
   PerJoint<Stage, N> stages_{};
   Motor<T> base_ = identity_motor<T>();
   Motor<T> tool_ = identity_motor<T>();
-  Motor<T> first_stage_ = identity_motor<T>();  ///< base · K_0
+  Motor<T> first_stage_ = identity_motor<T>();    ///< base · K_0
   kinematics_detail::SparseMotor<T> last_stage_;  ///< K_N = Ã_{N−1} · tool
   std::vector<FixedFrame<T>> frames_;
   LinkInertial<T> base_inertial_;

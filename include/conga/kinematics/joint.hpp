@@ -40,16 +40,20 @@ enum class JointType : unsigned char {
 
 [[nodiscard]] constexpr std::string_view to_string(JointType type) noexcept {
   switch (type) {
-    case JointType::revolute: return "revolute";
-    case JointType::prismatic: return "prismatic";
-    case JointType::fixed: return "fixed";
+    case JointType::revolute:
+      return "revolute";
+    case JointType::prismatic:
+      return "prismatic";
+    case JointType::fixed:
+      return "fixed";
   }
   return "unknown";
 }
 
 /// Limits of one joint, in rad, rad/s, rad/s², N·m for a revolute joint and m, m/s, m/s², N for
-/// a prismatic joint (jerk in rad/s³ or m/s³, effort rate in N·m/s or N/s). An unknown bound is an infinity (the defaults): a continuous joint has
-/// lower = −∞, upper = +∞. Invariant: lower ≤ upper, velocity/acceleration/effort ≥ 0, no NaN.
+/// a prismatic joint (jerk in rad/s³ or m/s³, effort rate in N·m/s or N/s). An unknown bound is an
+/// infinity (the defaults): a continuous joint has lower = −∞, upper = +∞. Invariant: lower ≤
+/// upper, velocity/acceleration/effort ≥ 0, no NaN.
 template <class T>
 struct JointLimits {
   T lower = T(-std::numeric_limits<double>::infinity());
@@ -80,8 +84,8 @@ struct JointLimits {
 
   template <class U>
   [[nodiscard]] JointLimits<U> cast() const {
-    return JointLimits<U>{U(lower), U(upper), U(velocity), U(acceleration), U(effort), U(jerk),
-                         U(effort_rate)};
+    return JointLimits<U>{U(lower),  U(upper), U(velocity),   U(acceleration),
+                          U(effort), U(jerk),  U(effort_rate)};
   }
 };
 
@@ -106,8 +110,8 @@ struct Joint {
                                       const JointLimits<T>& limits = {},
                                       const LinkInertial<T>& inertial = {},
                                       std::string link = {}) {
-    return Joint{std::move(name), std::move(link), JointType::revolute, origin, axis, limits,
-                 inertial};
+    return Joint{std::move(name), std::move(link), JointType::revolute, origin, axis,
+                 limits,          inertial};
   }
   [[nodiscard]] static Joint prismatic(std::string name,
                                        const Motor<T>& origin,
@@ -115,15 +119,20 @@ struct Joint {
                                        const JointLimits<T>& limits = {},
                                        const LinkInertial<T>& inertial = {},
                                        std::string link = {}) {
-    return Joint{std::move(name), std::move(link), JointType::prismatic, origin, axis, limits,
-                 inertial};
+    return Joint{std::move(name), std::move(link), JointType::prismatic, origin, axis,
+                 limits,          inertial};
   }
   [[nodiscard]] static Joint fixed(std::string name,
                                    const Motor<T>& origin,
                                    const LinkInertial<T>& inertial = {},
                                    std::string link = {}) {
-    return Joint{std::move(name), std::move(link), JointType::fixed, origin,
-                 Eigen::Matrix<T, 3, 1>::UnitZ(), JointLimits<T>{}, inertial};
+    return Joint{std::move(name),
+                 std::move(link),
+                 JointType::fixed,
+                 origin,
+                 Eigen::Matrix<T, 3, 1>::UnitZ(),
+                 JointLimits<T>{},
+                 inertial};
   }
 
   /// The generator B of the joint motion exp(qB), coefficients {e23, e31, e12, e1∞, e2∞, e3∞}
@@ -150,7 +159,8 @@ struct Joint {
       }
       case JointType::prismatic:
         return translator(q * axis[0], q * axis[1], q * axis[2]) * identity_motor<T>();
-      case JointType::fixed: break;
+      case JointType::fixed:
+        break;
     }
     return identity_motor<T>();
   }
@@ -162,7 +172,12 @@ struct Joint {
   [[nodiscard]] Joint<U> cast() const {
     Motor<U> o;
     for (int k = 0; k < 8; ++k) o[k] = U(origin[k]);
-    return Joint<U>{name, link, type, o, axis.template cast<U>(), limits.template cast<U>(),
+    return Joint<U>{name,
+                    link,
+                    type,
+                    o,
+                    axis.template cast<U>(),
+                    limits.template cast<U>(),
                     inertial.template cast<U>()};
   }
 };

@@ -22,8 +22,8 @@ namespace conga {
 /// The twist [v; ω] (linear first) of a unit motor M moving with derivative dM, in `frame`.
 template <class T>
 [[nodiscard]] Eigen::Matrix<T, 6, 1> twist_from_motor_derivative(const Motor<T>& M,
-                                                                  const Motor<T>& dM,
-                                                                  JacobianFrame frame) {
+                                                                 const Motor<T>& dM,
+                                                                 JacobianFrame frame) {
   const MotorBivector<T> W = project<masks::motor_bivector>(dM * ~M);
   const Motor<T> Tr = M * reverse(rotor_part(M));
   const Eigen::Matrix<T, 3, 1> t(T(-2) * Tr[4], T(-2) * Tr[5], T(-2) * Tr[6]);
@@ -43,8 +43,8 @@ template <class T>
 /// The motor derivative dM of a unit motor M moving with twist [v; ω] given in `frame`.
 template <class T>
 [[nodiscard]] Motor<T> motor_derivative_from_twist(const Motor<T>& M,
-                                                    const Eigen::Matrix<T, 6, 1>& twist,
-                                                    JacobianFrame frame) {
+                                                   const Eigen::Matrix<T, 6, 1>& twist,
+                                                   JacobianFrame frame) {
   Eigen::Matrix<T, 3, 1> v = twist.template head<3>(), w = twist.template tail<3>();
   if (frame == JacobianFrame::body) {
     const Eigen::Matrix<T, 3, 3> R = kinematics_detail::rotation_of(M);

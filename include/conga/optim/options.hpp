@@ -18,7 +18,8 @@ struct Options {
   /// L = f + yᵀc the Lagrangian. This is the first-order (KKT) condition with bounds and
   /// constraints; absolute, in units of cost per unit of q.
   double gradient_tolerance = 1e-10;
-  /// Converged when an accepted step has ‖Δq‖₂ ≤ parameter_tolerance · (‖q‖₂ + parameter_tolerance).
+  /// Converged when an accepted step has ‖Δq‖₂ ≤ parameter_tolerance · (‖q‖₂ +
+  /// parameter_tolerance).
   double parameter_tolerance = 1e-12;
   /// Constraints count as met when ‖c‖∞ ≤ constraint_tolerance; no status is `converged`
   /// before that. Absolute, in the constraint's units.
@@ -37,6 +38,10 @@ struct Options {
   double max_damping = 1e16;   ///< λ above this means no descent is left: status stalled
   double min_diagonal = 1e-6;  ///< lower clamp of Marquardt's diag(K), keeps flat directions damped
   double max_diagonal = 1e32;  ///< upper clamp of diag(K)
+  /// Dᵢᵢ is at least this fraction of the largest diag(K) entry. Pure Marquardt scaling (0)
+  /// favours joints that barely move the residual, which on a redundant arm means first steps of
+  /// several radians; 0.3 measured fewest iterations on our IK and Rosenbrock set (1 = Levenberg).
+  double min_relative_diagonal = 0.3;
   /// A step is accepted when actual / predicted decrease of the merit function exceeds this.
   double min_relative_decrease = 1e-3;
   /// Consecutive trial points whose terms were non-finite or refused before numerical_failure.
@@ -67,11 +72,11 @@ struct Options {
            damping_decrease_factor > 0.0 && damping_decrease_factor < 1.0 &&
            positive(min_damping) && positive(max_damping) && min_damping <= initial_damping &&
            initial_damping <= max_damping && positive(min_diagonal) && positive(max_diagonal) &&
-           min_diagonal <= max_diagonal && min_relative_decrease > 0.0 &&
-           min_relative_decrease < 1.0 && max_invalid_steps >= 1 &&
-           non_negative(initial_penalty) && penalty_increase_factor > 1.0 &&
-           std::isfinite(penalty_increase_factor) && positive(max_penalty) &&
-           initial_penalty <= max_penalty && feasibility_decrease > 0.0 &&
+           min_diagonal <= max_diagonal && min_relative_diagonal >= 0.0 &&
+           min_relative_diagonal <= 1.0 && min_relative_decrease > 0.0 &&
+           min_relative_decrease < 1.0 && max_invalid_steps >= 1 && non_negative(initial_penalty) &&
+           penalty_increase_factor > 1.0 && std::isfinite(penalty_increase_factor) &&
+           positive(max_penalty) && initial_penalty <= max_penalty && feasibility_decrease > 0.0 &&
            feasibility_decrease < 1.0 && infeasibility_tolerance > 0.0 &&
            infeasibility_tolerance < 1.0;
   }

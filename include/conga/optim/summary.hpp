@@ -10,12 +10,12 @@ namespace conga::optim {
 
 /// Why the solver stopped.
 enum class Status {
-  converged,       ///< a convergence test passed and ‖c‖∞ ≤ constraint_tolerance (a KKT point)
-  max_iterations,  ///< Options::max_iterations reached before any test passed
-  stalled,         ///< no further decrease possible (damping at its maximum or steps refused)
-  infeasible,      ///< the constraints cannot be met: ‖c‖∞ > constraint_tolerance at a
-                   ///< stationary point of the constraint violation (best effort returned)
-  bad_input,       ///< invalid options, start point or bounds (or no terms); nothing evaluated
+  converged,  ///< a convergence test passed and ‖c‖∞ ≤ constraint_tolerance (a KKT point)
+  max_iterations,     ///< Options::max_iterations reached before any test passed
+  stalled,            ///< no further decrease possible (damping at its maximum or steps refused)
+  infeasible,         ///< the constraints cannot be met: ‖c‖∞ > constraint_tolerance at a
+                      ///< stationary point of the constraint violation (best effort returned)
+  bad_input,          ///< invalid options, start point or bounds (or no terms); nothing evaluated
   numerical_failure,  ///< a residual, constraint or Jacobian was NaN/Inf or refused to evaluate
                       ///< at the start, or at every trial point tried; the last finite iterate
                       ///< is returned
@@ -24,12 +24,18 @@ enum class Status {
 /// Name of a status, e.g. "converged".
 [[nodiscard]] constexpr std::string_view to_string(Status status) noexcept {
   switch (status) {
-    case Status::converged: return "converged";
-    case Status::max_iterations: return "max_iterations";
-    case Status::stalled: return "stalled";
-    case Status::infeasible: return "infeasible";
-    case Status::bad_input: return "bad_input";
-    case Status::numerical_failure: return "numerical_failure";
+    case Status::converged:
+      return "converged";
+    case Status::max_iterations:
+      return "max_iterations";
+    case Status::stalled:
+      return "stalled";
+    case Status::infeasible:
+      return "infeasible";
+    case Status::bad_input:
+      return "bad_input";
+    case Status::numerical_failure:
+      return "numerical_failure";
   }
   return "unknown";
 }
@@ -40,17 +46,17 @@ struct Summary {
   Status status = Status::bad_input;
   /// Which test ended the solve, or what was wrong (a string literal; never owns memory).
   std::string_view message = "not solved";
-  int iterations = 0;              ///< linear solves (accepted and rejected steps)
-  int accepted_steps = 0;          ///< iterations whose step was taken
-  int evaluations = 0;             ///< evaluations of all terms with their Jacobians
+  int iterations = 0;      ///< linear solves (accepted and rejected steps)
+  int accepted_steps = 0;  ///< iterations whose step was taken
+  int evaluations = 0;     ///< evaluations of all terms with their Jacobians
   /// f at the (box-projected) start, f = ½ Σ wᵢ‖rᵢ‖²; NaN if nothing was evaluated.
   double initial_cost = std::numeric_limits<double>::quiet_NaN();
   double final_cost = std::numeric_limits<double>::quiet_NaN();  ///< f at the returned point
   double constraint_violation = 0.0;  ///< ‖c‖∞ at the returned point (0 without constraints)
-  double gradient_norm = 0.0;      ///< ‖q − Π(q − ∇ₓL)‖∞ at the returned point, L = f + yᵀc
-  double penalty = 0.0;            ///< final augmented-Lagrangian penalty ρ (0 without constraints)
-  double damping = 0.0;            ///< final Levenberg–Marquardt damping λ
-  int active_bounds = 0;           ///< variables held at a bound in the last step
+  double gradient_norm = 0.0;  ///< ‖q − Π(q − ∇ₓL)‖∞ at the returned point, L = f + yᵀc
+  double penalty = 0.0;        ///< final augmented-Lagrangian penalty ρ (0 without constraints)
+  double damping = 0.0;        ///< final Levenberg–Marquardt damping λ
+  int active_bounds = 0;       ///< variables held at a bound in the last step
   /// f after each iteration, starting with initial_cost (reserved to max_iterations + 1).
   std::vector<double> cost_history;
   /// ‖c‖∞ after each iteration, same indexing (empty without constraints).

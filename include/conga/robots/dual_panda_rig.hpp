@@ -48,8 +48,8 @@ template <class T = double>
 template <class T = double>
 [[nodiscard]] DualArmRig<T, 7, 7> dual_panda_rig(PandaEndEffector ee = PandaEndEffector::tcp,
                                                  PandaVariant variant = PandaVariant::arm_hand) {
-  DualArmRig<T, 7, 7> rig{"dual_panda", franka_panda<T>(ee, variant),
-                          franka_panda<T>(ee, variant), Box<T>{}};
+  DualArmRig<T, 7, 7> rig{"dual_panda", franka_panda<T>(ee, variant), franka_panda<T>(ee, variant),
+                          Box<T>{}};
   rig.arm1.set_base(dual_panda_base1<T>());
   rig.arm2.set_base(dual_panda_base2<T>());
   rig.table.center = Eigen::Matrix<T, 3, 1>(T(0), T(0), T(0.5));

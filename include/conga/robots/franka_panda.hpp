@@ -95,27 +95,29 @@ inline Chain<double, 7> make_panda(PandaEndEffector ee, PandaVariant variant) {
   const double effort[7] = {87, 87, 87, 87, 12, 12, 12};
   const double effort_rate[7] = {1000, 1000, 1000, 1000, 1000, 1000, 1000};
   // franka_description joint origins (xyz, roll).
-  const Motor<double> origins[7] = {
-      origin_roll(0, 0, 0.333, 0),          origin_roll(0, 0, 0, -pi / 2),
-      origin_roll(0, -0.316, 0, pi / 2),    origin_roll(0.0825, 0, 0, pi / 2),
-      origin_roll(-0.0825, 0.384, 0, -pi / 2), origin_roll(0, 0, 0, pi / 2),
-      origin_roll(0.088, 0, 0, pi / 2)};
+  const Motor<double> origins[7] = {origin_roll(0, 0, 0.333, 0),
+                                    origin_roll(0, 0, 0, -pi / 2),
+                                    origin_roll(0, -0.316, 0, pi / 2),
+                                    origin_roll(0.0825, 0, 0, pi / 2),
+                                    origin_roll(-0.0825, 0.384, 0, -pi / 2),
+                                    origin_roll(0, 0, 0, pi / 2),
+                                    origin_roll(0.088, 0, 0, pi / 2)};
   // Gaz et al. 2019, p̂ (set A): m, c, Ixx Ixy Ixz Iyy Iyz Izz.
   const LinkInertial<double> links[7] = {
       inertial(4.970684, 3.875e-03, 2.081e-03, -4.762e-02, 7.0337e-01, -1.3900e-04, 6.7720e-03,
                7.0661e-01, 1.9169e-02, 9.1170e-03),
       inertial(0.646926, -3.141e-03, -2.872e-02, 3.495e-03, 7.9620e-03, -3.9250e-03, 1.0254e-02,
                2.8110e-02, 7.0400e-04, 2.5995e-02),
-      inertial(3.228604, 2.7518e-02, 3.9252e-02, -6.6502e-02, 3.7242e-02, -4.7610e-03,
-               -1.1396e-02, 3.6155e-02, -1.2805e-02, 1.0830e-02),
-      inertial(3.587895, -5.317e-02, 1.04419e-01, 2.7454e-02, 2.5853e-02, 7.7960e-03,
-               -1.3320e-03, 1.9552e-02, 8.6410e-03, 2.8323e-02),
-      inertial(1.225946, -1.1953e-02, 4.1065e-02, -3.8437e-02, 3.5549e-02, -2.1170e-03,
-               -4.0370e-03, 2.9474e-02, 2.2900e-04, 8.6270e-03),
-      inertial(1.666555, 6.0149e-02, -1.4117e-02, -1.0517e-02, 1.9640e-03, 1.0900e-04,
-               -1.1580e-03, 4.3540e-03, 3.4100e-04, 5.4330e-03),
-      inertial(0.735522, 1.0517e-02, -4.252e-03, 6.1597e-02, 1.2516e-02, -4.2800e-04,
-               -1.1960e-03, 1.0027e-02, -7.4100e-04, 4.8150e-03)};
+      inertial(3.228604, 2.7518e-02, 3.9252e-02, -6.6502e-02, 3.7242e-02, -4.7610e-03, -1.1396e-02,
+               3.6155e-02, -1.2805e-02, 1.0830e-02),
+      inertial(3.587895, -5.317e-02, 1.04419e-01, 2.7454e-02, 2.5853e-02, 7.7960e-03, -1.3320e-03,
+               1.9552e-02, 8.6410e-03, 2.8323e-02),
+      inertial(1.225946, -1.1953e-02, 4.1065e-02, -3.8437e-02, 3.5549e-02, -2.1170e-03, -4.0370e-03,
+               2.9474e-02, 2.2900e-04, 8.6270e-03),
+      inertial(1.666555, 6.0149e-02, -1.4117e-02, -1.0517e-02, 1.9640e-03, 1.0900e-04, -1.1580e-03,
+               4.3540e-03, 3.4100e-04, 5.4330e-03),
+      inertial(0.735522, 1.0517e-02, -4.252e-03, 6.1597e-02, 1.2516e-02, -4.2800e-04, -1.1960e-03,
+               1.0027e-02, -7.4100e-04, 4.8150e-03)};
 
   ChainDefinition<double> def;
   def.name = "franka_panda";
@@ -123,8 +125,8 @@ inline Chain<double, 7> make_panda(PandaEndEffector ee, PandaVariant variant) {
   def.base_inertial = inertial(0.629769, -0.041018, -0.00014, 0.049974, 0.00315, 8.2904e-07,
                                0.00015, 0.00388, 8.2299e-06, 0.004285);
   for (int i = 0; i < 7; ++i) {
-    const Limits limits{lower[i], upper[i], velocity[i], acceleration[i], effort[i], jerk[i],
-                        effort_rate[i]};
+    const Limits limits{lower[i],  upper[i], velocity[i],   acceleration[i],
+                        effort[i], jerk[i],  effort_rate[i]};
     const std::string n = std::to_string(i + 1);
     def.joints.push_back(Joint<double>::revolute("panda_joint" + n, origins[i],
                                                  Eigen::Vector3d::UnitZ(), limits, links[i],

@@ -44,13 +44,13 @@ void Chain<T, N>::validate_motor(const Motor<T>& M, const std::string& what) con
     if (!std::isfinite(value_of(M[k]))) fail(what + " has a non-finite coefficient");
   const double a = value_of(M[0]), b = value_of(M[1]), c = value_of(M[2]), d = value_of(M[3]);
   const double norm2 = a * a + b * b + c * c + d * d;
-  const double dual = a * value_of(M[7]) - b * value_of(M[4]) - c * value_of(M[5]) -
-                      d * value_of(M[6]);
+  const double dual =
+      a * value_of(M[7]) - b * value_of(M[4]) - c * value_of(M[5]) - d * value_of(M[6]);
   // Loose enough for float data, tight enough to catch a non-motor.
   const double tol = std::is_same_v<T, float> ? 1e-5 : 1e-9;
-  if (std::abs(norm2 - 1.0) > tol || std::abs(dual) > tol * (1.0 + std::abs(value_of(M[4])) +
-                                                             std::abs(value_of(M[5])) +
-                                                             std::abs(value_of(M[6]))))
+  if (std::abs(norm2 - 1.0) > tol ||
+      std::abs(dual) > tol * (1.0 + std::abs(value_of(M[4])) + std::abs(value_of(M[5])) +
+                              std::abs(value_of(M[6]))))
     fail(what + " is not a unit motor (M M~ != 1)");
 }
 
@@ -96,8 +96,7 @@ Chain<T, N>::Chain(ChainDefinition<T> def)
     if (!inertial_ok(j.inertial)) fail(label + ": inertial is not finite or has negative mass");
     if (j.type == JointType::fixed) {
       pending = eval(pending * j.origin);
-      folded_frames.push_back(
-          FixedFrame<T>{j.link.empty() ? j.name : j.link, body, pending});
+      folded_frames.push_back(FixedFrame<T>{j.link.empty() ? j.name : j.link, body, pending});
       if (value_of(j.inertial.mass) > 0.0) {
         LinkInertial<T>& target =
             body < 0 ? base_inertial_ : joints_[static_cast<std::size_t>(body)].inertial;
@@ -108,7 +107,8 @@ Chain<T, N>::Chain(ChainDefinition<T> def)
     }
     const double ax = value_of(j.axis[0]), ay = value_of(j.axis[1]), az = value_of(j.axis[2]);
     const double length = std::sqrt(ax * ax + ay * ay + az * az);
-    if (!std::isfinite(length) || !(length > 1e-12)) fail(label + ": the axis is zero or not finite");
+    if (!std::isfinite(length) || !(length > 1e-12))
+      fail(label + ": the axis is zero or not finite");
     const double lo = value_of(j.limits.lower), hi = value_of(j.limits.upper);
     if (std::isnan(lo) || std::isnan(hi) || lo > hi)
       fail(label + ": position limits are NaN or lower > upper");
@@ -150,14 +150,15 @@ void Chain<T, N>::rebuild_stages() {
     Stage& s = stages_[i];
     s.revolute = j.type == JointType::revolute;
     s.aligned = j.axis[0] == T(0) && j.axis[1] == T(0) && j.axis[2] == T(1);
-    s.alignment = s.aligned ? Rotor<T>{{T(1), T(0), T(0), T(0)}}
-                            : kinematics_detail::alignment_rotor(j.axis);
+    s.alignment =
+        s.aligned ? Rotor<T>{{T(1), T(0), T(0), T(0)}} : kinematics_detail::alignment_rotor(j.axis);
     s.stage = kinematics_detail::split(
         eval(kinematics_detail::motor_from(previous_inverse) * j.origin * s.alignment));
     previous_inverse = eval(reverse(s.alignment));
   }
   first_stage_ = eval(base_ * stages_[0].stage.motor);
-  last_stage_ = kinematics_detail::split(eval(kinematics_detail::motor_from(previous_inverse) * tool_));
+  last_stage_ =
+      kinematics_detail::split(eval(kinematics_detail::motor_from(previous_inverse) * tool_));
 }
 
 template <class T, int N>
@@ -237,13 +238,12 @@ Chain<U, M> Chain<T, N>::cast() const {
 
 // ---- limits --------------------------------------------------------------------------------
 
-#define CONGA_CHAIN_LIMIT_VECTOR(function, member)                     \
-  template <class T, int N>                                           \
-  typename Chain<T, N>::Configuration Chain<T, N>::function() const { \
-    Configuration out(dof());                                         \
-    for (int i = 0; i < dof(); ++i)                                   \
-      out[i] = joints_[static_cast<std::size_t>(i)].limits.member;    \
-    return out;                                                       \
+#define CONGA_CHAIN_LIMIT_VECTOR(function, member)                                               \
+  template <class T, int N>                                                                      \
+  typename Chain<T, N>::Configuration Chain<T, N>::function() const {                            \
+    Configuration out(dof());                                                                    \
+    for (int i = 0; i < dof(); ++i) out[i] = joints_[static_cast<std::size_t>(i)].limits.member; \
+    return out;                                                                                  \
   }
 CONGA_CHAIN_LIMIT_VECTOR(lower_limits, lower)
 CONGA_CHAIN_LIMIT_VECTOR(upper_limits, upper)
@@ -335,17 +335,14 @@ CONGA_KINEMATICS_ALWAYS_INLINE void joint_screw(const Motor<T>& P, bool revolute
 }  // namespace kinematics_detail
 
 template <class T, int N>
-CONGA_KINEMATICS_ALWAYS_INLINE Motor<T> Chain<T, N>::joint_step(const Motor<T>& P,
-                                                                int i,
-                                                                const T& qi,
-                                                                const T& sin_half,
-                                                                const T& cos_half) const {
+CONGA_KINEMATICS_ALWAYS_INLINE Motor<T> Chain<T, N>::joint_step(
+    const Motor<T>& P, int i, const T& qi, const T& sin_half, const T& cos_half) const {
   using ZRotor = Multivector<T, masks::scalar | bit(blade::e12)>;
   using ZTranslator = Multivector<T, masks::scalar | bit(blade::e3inf)>;
   const Stage& s = stages_[static_cast<std::size_t>(i)];
   const Motor<T> PK = i == 0 ? first_stage_ : kinematics_detail::times(P, s.stage);
   if (s.revolute) return PK * ZRotor{{cos_half, -sin_half}};  // rotation by q about z
-  return PK * ZTranslator{{T(1), T(-0.5) * qi}};                 // translation by q along z
+  return PK * ZTranslator{{T(1), T(-0.5) * qi}};              // translation by q along z
 }
 
 template <class T, int N>
@@ -363,7 +360,8 @@ Motor<T> Chain<T, N>::forward(const Eigen::MatrixBase<Derived>& q,
   constexpr int buffer = N == Eigen::Dynamic ? 32 : N;
   std::array<T, static_cast<std::size_t>(buffer)> sin_half, cos_half;
   const bool batched = n <= buffer;
-  if (batched) kinematics_detail::sincos_all(q.derived(), n, T(0.5), sin_half.data(), cos_half.data());
+  if (batched)
+    kinematics_detail::sincos_all(q.derived(), n, T(0.5), sin_half.data(), cos_half.data());
   Motor<T> P = identity_motor<T>();
   for (int i = 0; i < n; ++i) {
     const Stage& s = stages_[static_cast<std::size_t>(i)];
@@ -511,7 +509,8 @@ Motor<T> Chain<T, N>::frame_motor(const Eigen::MatrixBase<Derived>& q,
   if (frame == tool_name_) return end_effector(q);
   const Motors links = link_motors(q);
   for (int i = 0; i < dof(); ++i)
-    if (joints_[static_cast<std::size_t>(i)].link == frame) return links[static_cast<std::size_t>(i)];
+    if (joints_[static_cast<std::size_t>(i)].link == frame)
+      return links[static_cast<std::size_t>(i)];
   const int index = frame_index(frame);
   if (index < 0) fail("frame_motor: no frame named '" + std::string(frame) + "'");
   return frame_motor(links, index);

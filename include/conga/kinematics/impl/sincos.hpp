@@ -41,10 +41,9 @@ inline void sincos_reduced(double x, double& s, double& c) {
             r2 * (1.0 / 24 +
                   r2 * (-1.0 / 720 +
                         r2 * (1.0 / 40320 +
-                              r2 * (-1.0 / 3628800 +
-                                    r2 * (1.0 / 479001600 +
-                                          r2 * (-1.0 / 87178291200 +
-                                                r2 * (1.0 / 20922789888000))))))));
+                              r2 * (-1.0 / 3628800 + r2 * (1.0 / 479001600 +
+                                                           r2 * (-1.0 / 87178291200 +
+                                                                 r2 * (1.0 / 20922789888000))))))));
   // Quadrant j = k mod 4 in {−2, −1, 0, 1, 2} (k − 4·round(k/4)), without an int cast:
   // j = 0: (s, c); ±1: (±c, ∓s); ±2: (−s, −c).
   const double j = k - 4.0 * ((k * 0.25 + round) - round);
@@ -56,7 +55,9 @@ inline void sincos_reduced(double x, double& s, double& c) {
 }
 
 /// Whether `sincos_reduced` applies (false for |x| > 2^19 and for NaN/±∞).
-inline bool sincos_in_range(double x) { return std::abs(x) <= 524288.0; }
+inline bool sincos_in_range(double x) {
+  return std::abs(x) <= 524288.0;
+}
 
 /// sin(x) and cos(x).
 template <class T>

@@ -12,8 +12,8 @@
 
 #include "conga/algebra/motor.hpp"
 #include "conga/algebra/products.hpp"
-#include "conga/kinematics/impl/inline.hpp"
 #include "conga/algebra/types.hpp"
+#include "conga/kinematics/impl/inline.hpp"
 #include "conga/kinematics/motor_parts.hpp"
 #include "conga/kinematics/scalar.hpp"
 
@@ -55,7 +55,10 @@ SparseMotor<T> split(const Motor<T>& K) {
   if (zeros == 3 && value_of(R[0]) == 1.0) {
     out.rotation = FactorKind::none;
   } else if (zeros >= 2) {
-    const int k = value_of(R[1]) != 0.0 ? 1 : value_of(R[2]) != 0.0 ? 2 : value_of(R[3]) != 0.0 ? 3 : 1;
+    const int k = value_of(R[1]) != 0.0   ? 1
+                  : value_of(R[2]) != 0.0 ? 2
+                  : value_of(R[3]) != 0.0 ? 3
+                                          : 1;
     out.rotation = k == 1 ? FactorKind::x : k == 2 ? FactorKind::y : FactorKind::z;
     out.r = {R[0], R[k], T(0), T(0)};
   } else {
@@ -92,18 +95,36 @@ template <class T>
 CONGA_KINEMATICS_ALWAYS_INLINE Motor<T> times(const Motor<T>& P, const SparseMotor<T>& K) {
   Motor<T> out = P;
   switch (K.translation) {
-    case FactorKind::none: break;
-    case FactorKind::x: out = out * Multivector<T, masks::scalar | bit(blade::e1inf)>{{T(1), K.t[0]}}; break;
-    case FactorKind::y: out = out * Multivector<T, masks::scalar | bit(blade::e2inf)>{{T(1), K.t[0]}}; break;
-    case FactorKind::z: out = out * Multivector<T, masks::scalar | bit(blade::e3inf)>{{T(1), K.t[0]}}; break;
-    case FactorKind::general: out = out * Translator<T>{{T(1), K.t[0], K.t[1], K.t[2]}}; break;
+    case FactorKind::none:
+      break;
+    case FactorKind::x:
+      out = out * Multivector<T, masks::scalar | bit(blade::e1inf)>{{T(1), K.t[0]}};
+      break;
+    case FactorKind::y:
+      out = out * Multivector<T, masks::scalar | bit(blade::e2inf)>{{T(1), K.t[0]}};
+      break;
+    case FactorKind::z:
+      out = out * Multivector<T, masks::scalar | bit(blade::e3inf)>{{T(1), K.t[0]}};
+      break;
+    case FactorKind::general:
+      out = out * Translator<T>{{T(1), K.t[0], K.t[1], K.t[2]}};
+      break;
   }
   switch (K.rotation) {
-    case FactorKind::none: break;
-    case FactorKind::x: out = out * Multivector<T, masks::scalar | bit(blade::e23)>{{K.r[0], K.r[1]}}; break;
-    case FactorKind::y: out = out * Multivector<T, masks::scalar | bit(blade::e31)>{{K.r[0], K.r[1]}}; break;
-    case FactorKind::z: out = out * Multivector<T, masks::scalar | bit(blade::e12)>{{K.r[0], K.r[1]}}; break;
-    case FactorKind::general: out = out * Rotor<T>{{K.r[0], K.r[1], K.r[2], K.r[3]}}; break;
+    case FactorKind::none:
+      break;
+    case FactorKind::x:
+      out = out * Multivector<T, masks::scalar | bit(blade::e23)>{{K.r[0], K.r[1]}};
+      break;
+    case FactorKind::y:
+      out = out * Multivector<T, masks::scalar | bit(blade::e31)>{{K.r[0], K.r[1]}};
+      break;
+    case FactorKind::z:
+      out = out * Multivector<T, masks::scalar | bit(blade::e12)>{{K.r[0], K.r[1]}};
+      break;
+    case FactorKind::general:
+      out = out * Rotor<T>{{K.r[0], K.r[1], K.r[2], K.r[3]}};
+      break;
   }
   return out;
 }

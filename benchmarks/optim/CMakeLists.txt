@@ -1,0 +1,9 @@
+# Solver timings: our Levenberg–Marquardt / augmented Lagrangian beside Ceres on the same
+# problems in the same run (Ceres cases only when the conga::ceres component is built).
+if(TARGET conga::ceres)
+  conga_add_benchmark(optim_bench SOURCES optim_bench.cpp LIBS conga::ceres
+                      DEFINITIONS CONGA_HAVE_CERES_BACKEND=1)
+else()
+  conga_add_benchmark(optim_bench SOURCES optim_bench.cpp)
+endif()
+conga_add_benchmark(solve_experiments_bench SOURCES solve_experiments_bench.cpp LIBS $<$<TARGET_EXISTS:conga_ceres>:conga::ceres> DEFINITIONS $<$<TARGET_EXISTS:conga_ceres>:CONGA_HAVE_CERES_BACKEND=1>)

@@ -1,0 +1,94 @@
+// Time to solve two of the paper's experiments from home, exactly as the example programs pose
+// them (examples/experiments/*.hpp), our solver beside Ceres in the same run:
+//  - ReachPoint: experiment A (eq. 22), the first target (in front of arm 1), minimal joint change
+//    subject to (X_t ∧ P)/|x1 − x2| = 0 — a constrained problem (14 variables, 10 constraint rows);
+//  - ReachPlaneCooperative: Fig. 2's cooperative problem, least squares on Π × P (unconstrained).
+// "Ours" reuses one Solver and one Summary (the allocation-free warm path); "Ceres" calls
+// solve_with_ceres as a user does (it builds its ceres::Problem each time). Counters: iterations
+// and final cost of the last solve, and whether it converged.
+#include <benchmark/benchmark.h>
+
+#include "../../examples/experiments/reach_plane.hpp"
+#include "../../examples/experiments/reach_point.hpp"
+
+namespace {
+
+using namespace conga;
+using namespace conga::examples;
+
+const System& dual_arm() {
+  static const Rig rig = experiment_rig();
+  static const System system(rig.arm1, rig.arm2);
+  return system;
+}
+
+void report(benchmark::State& state, const optim::Summary& summary) {
+  state.counters["iterations"] = summary.iterations;
+  state.counters["final_cost"] = summary.final_cost;
+  state.counters["converged"] = summary.status == optim::Status::converged ? 1 : 0;
+}
+
+template <class MakeProblem>
+void solve_ours(benchmark::State& state, MakeProblem make_problem, const optim::Options& options) {
+  const Configuration q0 = home_configuration();
+  const Problem problem = make_problem();
+  optim::Solver<14> solver(options);
+  optim::Summary summary;
+  Configuration q = q0;
+  solver.solve(problem, q, summary);  // sizes the workspace
+  for (auto _ : state) {
+    q = q0;
+    solver.solve(problem, q, summary);
+    benchmark::DoNotOptimize(q.data());
+  }
+  report(state, summary);
+}
+
+#if defined(CONGA_HAVE_CERES_BACKEND)
+template <class MakeProblem>
+void solve_ceres(benchmark::State& state, MakeProblem make_problem, const optim::Options& options) {
+  const Configuration q0 = home_configuration();
+  const Problem problem = make_problem();
+  optim::Summary summary;
+  Configuration q = q0;
+  for (auto _ : state) {
+    q = q0;
+    summary = optim::solve_with_ceres(problem, q, options);
+    benchmark::DoNotOptimize(q.data());
+  }
+  report(state, summary);
+}
+#endif
+
+auto reach_point() {
+  return [] {
+    return reach_point_problem(dual_arm(), home_configuration(), reach_point_targets()[0]);
+  };
+}
+auto reach_plane_cooperative() {
+  return [] { return reach_plane_problem(dual_arm(), PlaneTask{}, true); };
+}
+
+void BM_ReachPoint_Ours(benchmark::State& state) {
+  solve_ours(state, reach_point(), reach_point_options());
+}
+void BM_ReachPlaneCooperative_Ours(benchmark::State& state) {
+  solve_ours(state, reach_plane_cooperative(), reach_plane_options());
+}
+BENCHMARK(BM_ReachPoint_Ours)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ReachPlaneCooperative_Ours)->Unit(benchmark::kMicrosecond);
+
+#if defined(CONGA_HAVE_CERES_BACKEND)
+void BM_ReachPoint_Ceres(benchmark::State& state) {
+  solve_ceres(state, reach_point(), reach_point_options());
+}
+void BM_ReachPlaneCooperative_Ceres(benchmark::State& state) {
+  solve_ceres(state, reach_plane_cooperative(), reach_plane_options());
+}
+BENCHMARK(BM_ReachPoint_Ceres)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ReachPlaneCooperative_Ceres)->Unit(benchmark::kMicrosecond);
+#endif
+
+}  // namespace
+
+BENCHMARK_MAIN();

@@ -1,0 +1,570 @@
+#pragma once
+/// Levenberg–Marquardt with box limits, and equality constraints by an augmented Lagrangian,
+/// allocation-free after set-up. docs/math/solvers.md derives and justifies every step; in short:
+///
+/// - Unconstrained: f(q) = ½‖r̃(q)‖² (r̃ the weighted stacked residual) is minimised by
+///   Levenberg–Marquardt, step (JᵀJ + λD)Δq = −Jᵀr̃ with D = diag(JᵀJ) clamped below at
+///   min_relative_diagonal of its largest entry, gain-ratio acceptance and Nielsen's damping
+///   update; below the rounding level of f the model, not the ratio, decides.
+/// - Box limits: variables at a bound whose descent direction leaves the box are held (active
+///   set); the free ones are solved for, the result is projected onto the box, and every free
+///   variable the projection clamps is held at its bound and the system re-solved. The gain
+///   ratio is evaluated for the projected step. Converged means ‖q − Π(q − ∇L)‖∞ small, the
+///   first-order (KKT) condition of the box-constrained problem.
+/// - Constraints c(q) = 0 (paper eq. 23): φ(q) = f + yᵀc + ½ρ‖c‖² is a least-squares function
+///   and is minimised by the same iteration, with K = JᵀJ + S + ρAᵀA, S a structured BFGS
+///   estimate of the constraint curvature Σ ŷᵢ∇²cᵢ that Gauss–Newton leaves out. K + λD' is
+///   positive definite for λ > 0 whatever the rank of A, so redundant constraint rows need no
+///   special treatment; multipliers are kept minimum-norm. y ← y + ρc whenever ‖c‖ has shrunk
+///   enough since the last update; when φ is stationary without that, ρ grows tenfold; when
+///   that no longer reduces ‖c‖, the status is `infeasible` (best effort returned).
+#include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string_view>
+
+#include "conga/optim/detail/cholesky.hpp"
+#include "conga/optim/options.hpp"
+#include "conga/optim/problem.hpp"
+#include "conga/optim/summary.hpp"
+
+namespace conga::optim {
+
+/// Solver for Problem<N>. Holds the workspace of the last solve; the first solve of a problem
+/// shape sizes it, and later solves of same-shaped problems into a reused Summary allocate
+/// nothing (the terms' own code aside).
+template <int N = Eigen::Dynamic>
+class Solver {
+ public:
+  /// Relative size of a change of φ that is indistinguishable from its rounding (≈ 64 ulp).
+  static constexpr double kRoundingLevel = 64.0 * std::numeric_limits<double>::epsilon();
+
+  using VectorType = Vector<N>;
+  using MatrixType = Eigen::Matrix<double, N, N>;
+  using JacobianType = StackedJacobian<N>;
+
+  explicit Solver(const Options& options = Options{}) : options_(options) {}
+
+  [[nodiscard]] const Options& options() const noexcept { return options_; }
+  void set_options(const Options& options) noexcept { options_ = options; }
+
+  /// Minimises `problem` from `q`, which is overwritten with the result (the last accepted
+  /// iterate, always finite). Never throws: bad data gives Status::bad_input and leaves q as it
+  /// was; a start point outside the box is projected into it first.
+  Summary solve(const Problem<N>& problem, VectorType& q) {
+    Summary summary;
+    solve(problem, q, summary);
+    return summary;
+  }
+
+  /// As above, into a caller-owned Summary whose history storage is reused.
+  void solve(const Problem<N>& problem, VectorType& q, Summary& summary);
+
+  /// Lagrange multiplier estimate ŷ = y + ρc at the returned point, one per constraint row, with
+  /// the sign convention L = f + ŷᵀc (so ∇f + Aᵀŷ ≈ 0 on the free variables). Empty without
+  /// constraints.
+  [[nodiscard]] const Eigen::VectorXd& multipliers() const noexcept { return multipliers_; }
+
+ private:
+  /// A point with everything evaluated at it.
+  struct Point {
+    VectorType q;
+    Eigen::VectorXd r, c;               // weighted stacked residual, stacked constraint
+    JacobianType J, A;                  // their Jacobians
+    void swap(Point& other) noexcept {  // pointer swaps for dynamic storage: no allocation
+      q.swap(other.q);
+      r.swap(other.r);
+      c.swap(other.c);
+      J.swap(other.J);
+      A.swap(other.A);
+    }
+    void resize(int n, int mr, int mc) {
+      q.resize(n);
+      r.resize(mr);
+      c.resize(mc);
+      J.resize(mr, n);
+      A.resize(mc, n);
+    }
+  };
+
+  [[nodiscard]] bool constrained() const noexcept { return current_.c.size() > 0; }
+
+  bool evaluate(const Problem<N>& problem, Point& p, Summary& summary) const {
+    ++summary.evaluations;
+    if (!problem.evaluate_residuals(p.q, p.r, &p.J)) return false;
+    if (p.c.size() > 0 && !problem.evaluate_constraints(p.q, p.c, &p.A)) return false;
+    return p.r.allFinite() && p.J.allFinite() && p.c.allFinite() && p.A.allFinite();
+  }
+
+  /// ‖q − Π(q − v)‖∞, Π the projection onto the box.
+  double projected_norm(const VectorType& q, const VectorType& v) const {
+    double worst = 0.0;
+    for (Eigen::Index i = 0; i < q.size(); ++i) {
+      const double moved = std::clamp(q[i] - v[i], (*lower_)[i], (*upper_)[i]);
+      worst = std::max(worst, std::abs(q[i] - moved));
+    }
+    return worst;
+  }
+
+  /// Held variables at the current point: at a bound with −∇φ pointing out of the box.
+  bool is_held(Eigen::Index i, double gradient) const {
+    const double qi = current_.q[i];
+    return (qi <= (*lower_)[i] && gradient > 0.0) || (qi >= (*upper_)[i] && gradient < 0.0);
+  }
+
+  /// ‖Aᵀc‖∞ over the non-held variables relative to ‖A‖_F‖c‖₂ (Cauchy–Schwarz bound), in
+  /// [0, 1]: 0 means no first-order direction reduces ‖c‖.
+  double violation_stationarity() {
+    const double scale = current_.A.norm() * current_.c.norm();
+    if (!(scale > 0.0)) return 0.0;
+    work_.noalias() = current_.A.transpose() * current_.c;
+    double worst = 0.0;
+    for (Eigen::Index i = 0; i < work_.size(); ++i)
+      if (!is_held(i, work_[i])) worst = std::max(worst, std::abs(work_[i]));
+    return worst / scale;
+  }
+
+  /// G = MᵀM for a tall M with few columns: column dot products on one triangle, mirrored.
+  /// (Eigen's general product packs its operands, which costs more than it saves at n = 14.)
+  static void gram(const JacobianType& M, MatrixType& G) {
+    const Eigen::Index n = M.cols();
+    for (Eigen::Index j = 0; j < n; ++j)
+      for (Eigen::Index i = j; i < n; ++i) G(i, j) = G(j, i) = M.col(i).dot(M.col(j));
+  }
+
+  /// JᵀJ, Jᵀr̃ and AᵀA at the current point.
+  void linearise() {
+    gram(current_.J, JtJ_);
+    grad_f_.noalias() = current_.J.transpose() * current_.r;
+    if (constrained()) gram(current_.A, AtA_);
+  }
+
+  /// ∇φ = Jᵀr̃ + Aᵀŷ with ŷ = y + ρc; redone whenever y or ρ change.
+  void combine() {
+    grad_ = grad_f_;
+    if (!constrained()) return;
+    force_ = y_ + rho_ * current_.c;
+    grad_.noalias() += current_.A.transpose() * force_;
+  }
+
+  double merit(const Point& p) const {
+    double value = 0.5 * p.r.squaredNorm();
+    if (p.c.size() > 0) value += y_.dot(p.c) + 0.5 * rho_ * p.c.squaredNorm();
+    return value;
+  }
+
+  /// φ(a) − φ(b), written with differences so that it keeps its digits near convergence.
+  double merit_decrease(const Point& a, const Point& b) const {
+    double value = 0.5 * (a.r - b.r).dot(a.r + b.r);
+    if (a.c.size() > 0) value += y_.dot(a.c - b.c) + 0.5 * rho_ * (a.c - b.c).dot(a.c + b.c);
+    return value;
+  }
+
+  /// The Gauss–Newton model Hessian K of φ: JᵀJ without constraints, else model_.
+  [[nodiscard]] const MatrixType& model() const noexcept { return constrained() ? model_ : JtJ_; }
+
+  /// Writes the damped system K + λD′ into system_ (held variables decoupled) and factors it.
+  bool factor_system() {
+    const Eigen::Index n = current_.q.size();
+    system_ = model();
+    if (constrained()) system_.noalias() += (lambda_ * rho_) * AtA_;
+    for (Eigen::Index i = 0; i < n; ++i) system_(i, i) += lambda_ * damping_[i];
+    for (Eigen::Index i = 0; i < n; ++i) {
+      if (!held_[i]) continue;
+      system_.row(i).setZero();
+      system_.col(i).setZero();
+      system_(i, i) = 1.0;
+    }
+    return detail::cholesky_in_place(system_);
+  }
+
+  /// Solves the damped system for the step into trial_.q / step_, with the active-set and
+  /// projection treatment of the bounds.
+  bool compute_step() {
+    const int n = static_cast<int>(current_.q.size());
+    const Options& o = options_;
+    // K = JᵀJ + S + ρAᵀA. Damping scaling D′ = diag(JᵀJ + S) (clamped, and at least
+    // min_relative_diagonal of its largest entry) + ρAᵀA: the feasibility part of the step is
+    // damped through ρAᵀA itself, not through its diagonal, which would also damp the directions
+    // along the constraint surface.
+    if (constrained()) {
+      model_ = JtJ_ + S_;
+      for (int i = 0; i < n; ++i) damping_[i] = std::abs(model_(i, i));
+      model_.noalias() += rho_ * AtA_;
+    } else {
+      for (int i = 0; i < n; ++i) damping_[i] = std::abs(JtJ_(i, i));
+    }
+    const double floor = o.min_relative_diagonal * damping_.maxCoeff();
+    for (int i = 0; i < n; ++i)
+      damping_[i] = std::clamp(std::max(damping_[i], floor), o.min_diagonal, o.max_diagonal);
+    for (int i = 0; i < n; ++i) {
+      held_[i] = is_held(i, grad_[i]);
+      fixed_step_[i] = 0.0;
+    }
+    // Each pass solves for the free variables with the held ones at fixed_step_; a free
+    // variable the projection clamps is held at its bound and the system solved again.
+    for (int pass = 0; pass <= n; ++pass) {
+      if (!factor_system()) return false;
+      rhs_ = -grad_;
+      if (pass > 0) {
+        // Move the clamped variables' columns of K + λD′ to the right-hand side (system_ now
+        // holds the factor, so the product is rebuilt from K).
+        bs_.noalias() = model() * fixed_step_;
+        if (constrained()) {
+          secant_.noalias() = AtA_ * fixed_step_;
+          bs_ += (lambda_ * rho_) * secant_;
+        }
+        bs_ += lambda_ * damping_.cwiseProduct(fixed_step_);
+        rhs_ -= bs_;
+      }
+      for (int i = 0; i < n; ++i)
+        if (held_[i]) rhs_[i] = fixed_step_[i];
+      detail::cholesky_solve_in_place(system_, rhs_);
+      bool clamped = false;
+      for (int i = 0; i < n; ++i) {
+        const double target = current_.q[i] + rhs_[i];
+        const double bounded = std::clamp(target, (*lower_)[i], (*upper_)[i]);
+        trial_.q[i] = bounded;
+        if (!held_[i] && bounded != target) {
+          held_[i] = true;
+          fixed_step_[i] = bounded - current_.q[i];
+          clamped = true;
+        }
+      }
+      if (!clamped) break;
+    }
+    step_ = trial_.q - current_.q;
+    return step_.allFinite();
+  }
+
+  /// Cholesky factor of A_FᵀA_F + εI in normal_ (held variables decoupled), ε tiny: the
+  /// minimum-norm solves below treat singular values under √ε·‖A‖ as zero.
+  bool factor_normal_matrix(bool respect_held) {
+    const int n = static_cast<int>(current_.q.size());
+    normal_ = AtA_;
+    const double eps = 1e-12 * std::max(AtA_.diagonal().maxCoeff(), 1e-300);
+    for (int i = 0; i < n; ++i) {
+      if (respect_held && held_[i]) {
+        normal_.row(i).setZero();
+        normal_.col(i).setZero();
+        normal_(i, i) = 1.0;
+      } else {
+        normal_(i, i) += eps;
+      }
+    }
+    return detail::cholesky_in_place(normal_);
+  }
+
+  /// y ← A(AᵀA + εI)⁻¹Aᵀy: the minimum-norm multiplier with the same Aᵀy. Without it the
+  /// components of y along null(Aᵀ) — redundant rows of a rank-deficient constraint — would
+  /// accumulate ρc there at every update and pollute the merit function.
+  void project_multipliers() {
+    if (!factor_normal_matrix(false)) return;
+    work_.noalias() = current_.A.transpose() * y_;
+    detail::cholesky_solve_in_place(normal_, work_);
+    y_.noalias() = current_.A * work_;
+  }
+
+  /// Second-order correction of a rejected trial point: removes the part of c(trial) that the
+  /// linear model did not predict, along the minimum-norm direction (A d = −(c_t − c − A s)).
+  /// This is what lets steps along a curved constraint surface through when ρ is large.
+  void second_order_correction() {
+    const int n = static_cast<int>(current_.q.size());
+    force_ = trial_.c - current_.c;
+    force_.noalias() -= current_.A * step_;
+    work_.noalias() = current_.A.transpose() * force_;
+    for (int i = 0; i < n; ++i)
+      if (held_[i]) work_[i] = 0.0;
+    if (factor_normal_matrix(true)) detail::cholesky_solve_in_place(normal_, work_);
+    for (int i = 0; i < n; ++i)
+      trial_.q[i] = std::clamp(trial_.q[i] - work_[i], (*lower_)[i], (*upper_)[i]);
+    step_ = trial_.q - current_.q;
+  }
+
+  /// Structured BFGS update of S after an accepted step (trial_ holds the previous point):
+  /// B = JᵀJ_new + S must map s = q_new − q_old to JᵀJ_new s + (A_new − A_old)ᵀŷ, the change of
+  /// the constraint forces ŷ = y + ρc_new. Powell's damping keeps B positive definite.
+  void update_curvature() {
+    force_ = y_ + rho_ * current_.c;
+    secant_.noalias() = current_.A.transpose() * force_;
+    secant_.noalias() -= trial_.A.transpose() * force_;
+    step_ = current_.q - trial_.q;
+    secant_.noalias() += JtJ_ * step_;
+    model_ = JtJ_ + S_;
+    bs_.noalias() = model_ * step_;
+    const double sbs = step_.dot(bs_);
+    double sy = step_.dot(secant_);
+    if (!(sbs > 0.0)) return;
+    if (sy < 0.2 * sbs) {
+      const double theta = 0.8 * sbs / (sbs - sy);
+      secant_ *= theta;
+      secant_ += (1.0 - theta) * bs_;
+      sy = step_.dot(secant_);
+    }
+    if (!(sy > 0.0)) return;
+    const double inv_sbs = 1.0 / sbs;
+    const double inv_sy = 1.0 / sy;
+    S_.noalias() -= inv_sbs * (bs_ * bs_.transpose());
+    S_.noalias() += inv_sy * (secant_ * secant_.transpose());
+  }
+
+  static void finish(Summary& summary, Status status, std::string_view message) {
+    summary.status = status;
+    summary.message = message;
+  }
+
+  Options options_;
+  const VectorType* lower_ = nullptr;
+  const VectorType* upper_ = nullptr;
+  Point current_, trial_;
+  MatrixType JtJ_, AtA_, S_, model_, system_, normal_;
+  VectorType grad_f_, grad_, rhs_, step_, fixed_step_, work_, secant_, bs_, damping_;
+  Eigen::Matrix<bool, N, 1> held_;
+  Eigen::VectorXd y_, force_, multipliers_;
+  double rho_ = 0.0;
+  double lambda_ = 0.0;
+};
+
+template <int N>
+void Solver<N>::solve(const Problem<N>& problem, VectorType& q, Summary& summary) {
+  const Options& o = options_;
+  summary.reset();
+
+  // ---- validate --------------------------------------------------------------------------------
+  if (!o.is_valid()) return finish(summary, Status::bad_input, "invalid options");
+  const int n = problem.num_variables();
+  const int mr = problem.num_residual_rows();
+  const int mc = problem.num_constraint_rows();
+  lower_ = &problem.lower_bounds();
+  upper_ = &problem.upper_bounds();
+  if (const std::string_view problem_error = problem.check_start(q); !problem_error.empty())
+    return finish(summary, Status::bad_input, problem_error);
+
+  // ---- workspace: allocates only when the shape changes ---------------------------------------
+  current_.resize(n, mr, mc);
+  trial_.resize(n, mr, mc);
+  for (MatrixType* m : {&JtJ_, &AtA_, &S_, &model_, &system_, &normal_}) m->resize(n, n);
+  for (VectorType* v :
+       {&grad_f_, &grad_, &rhs_, &step_, &fixed_step_, &work_, &secant_, &bs_, &damping_})
+    v->resize(n);
+  held_.resize(n);
+  y_.resize(mc);
+  force_.resize(mc);
+  multipliers_.resize(mc);
+  summary.cost_history.reserve(static_cast<std::size_t>(o.max_iterations) + 1);
+  if (mc > 0) summary.constraint_history.reserve(static_cast<std::size_t>(o.max_iterations) + 1);
+
+  // ---- start -----------------------------------------------------------------------------------
+  current_.q = q.cwiseMax(*lower_).cwiseMin(*upper_);
+  if (!evaluate(problem, current_, summary))
+    return finish(summary, Status::numerical_failure,
+                  "terms not finite or not evaluable at the start point");
+  q = current_.q;
+  y_.setZero();
+  S_.setZero();
+  lambda_ = o.initial_damping;
+  double damping_growth = o.damping_increase_factor;
+  int invalid_steps = 0;              // consecutive trial points that failed to evaluate
+  bool failed_since_success = false;  // a trial point failed since the last good step
+  double violation = mc > 0 ? current_.c.template lpNorm<Eigen::Infinity>() : 0.0;
+  double violation_at_update = violation;  // ‖c‖∞ at the last multiplier update or raise
+  double violation_at_raise = violation;   // ‖c‖∞ at the last penalty raise
+  bool penalty_raised = false;             // no multiplier update since the last raise
+  summary.initial_cost = 0.5 * current_.r.squaredNorm();
+  summary.cost_history.push_back(summary.initial_cost);
+  if (mc > 0) summary.constraint_history.push_back(violation);
+  linearise();
+  rho_ = 0.0;
+  if (mc > 0) {
+    // ρ₀ balances ρAᵀA against JᵀJ (10:1), so that the first steps trade cost against violation
+    // instead of jumping to the nearest feasible point of the linearisation.
+    const double constraint_scale = AtA_.diagonal().maxCoeff();
+    double cost_scale = JtJ_.diagonal().maxCoeff();
+    if (!(cost_scale > 0.0)) cost_scale = constraint_scale;
+    rho_ = o.initial_penalty > 0.0  ? o.initial_penalty
+           : constraint_scale > 0.0 ? 10.0 * cost_scale / constraint_scale
+                                    : 1.0;
+    rho_ = std::min(rho_, o.max_penalty);
+  }
+  combine();
+  double phi = merit(current_);
+
+  Status status = Status::max_iterations;
+  std::string_view message = "iteration limit reached";
+  // Augmented-Lagrangian outer step at the current point: multiplier update when ‖c‖∞ shrank
+  // by feasibility_decrease since the last update; otherwise, once φ is minimised for this
+  // (y, ρ) (`inner_done`), a tenfold penalty — or `infeasible` if the last raise already failed
+  // to reduce ‖c‖∞. Returns false when the solve must stop as infeasible.
+  const auto outer_step = [&](bool inner_done) {
+    if (violation <= o.feasibility_decrease * violation_at_update ||
+        violation <= o.constraint_tolerance) {
+      y_ += rho_ * current_.c;
+      project_multipliers();
+      violation_at_update = violation;
+      penalty_raised = false;
+    } else {
+      if (!inner_done) return true;
+      if (rho_ >= o.max_penalty ||
+          (penalty_raised && violation > (1.0 - o.infeasibility_tolerance) * violation_at_raise)) {
+        status = Status::infeasible;
+        message = "raising the penalty no longer reduces the violation";
+        return false;
+      }
+      rho_ = std::min(rho_ * o.penalty_increase_factor, o.max_penalty);
+      penalty_raised = true;
+      violation_at_raise = violation_at_update = violation;
+    }
+    combine();
+    phi = merit(current_);
+    return true;
+  };
+  const auto record = [&] {
+    summary.cost_history.push_back(0.5 * current_.r.squaredNorm());
+    if (mc > 0) summary.constraint_history.push_back(violation);
+  };
+  const auto small_step = [&](double norm) {
+    return norm <= o.parameter_tolerance * (current_.q.norm() + o.parameter_tolerance);
+  };
+
+  for (int iteration = 0;; ++iteration) {
+    const bool feasible = violation <= o.constraint_tolerance;
+    // First-order optimality: ∇φ = ∇f + Aᵀ(y + ρc) is the Lagrangian gradient with the
+    // multiplier estimate y + ρc; projected onto the box it vanishes at a KKT point.
+    if (feasible && projected_norm(current_.q, grad_) <= o.gradient_tolerance) {
+      status = Status::converged;
+      message = "gradient";
+      break;
+    }
+    if (iteration >= o.max_iterations) break;
+    ++summary.iterations;
+
+    bool accepted = false;
+    double decrease = 0.0;
+    double predicted = 0.0;
+    if (compute_step()) {
+      // Decrease of φ predicted by the undamped model ½sᵀKs + ∇φᵀs for the projected step.
+      work_.noalias() = model() * step_;
+      predicted = -grad_.dot(step_) - 0.5 * step_.dot(work_);
+      // A vanishing step ends the solve, unless it only vanishes because trial points kept
+      // failing to evaluate (then the damping, not convergence, made it small).
+      if (feasible && !failed_since_success && small_step(step_.norm())) {
+        status = Status::converged;
+        message = "step size";
+        break;
+      }
+      if (evaluate(problem, trial_, summary)) {
+        invalid_steps = 0;
+        decrease = merit_decrease(current_, trial_);
+        double ratio = predicted > 0.0 ? decrease / predicted : -1.0;
+        if (!(ratio > o.min_relative_decrease) && mc > 0 && predicted > 0.0) {
+          second_order_correction();
+          if (evaluate(problem, trial_, summary)) {
+            decrease = merit_decrease(current_, trial_);
+            ratio = decrease / predicted;
+          } else {
+            ratio = -1.0;
+          }
+        }
+        const double rounding = kRoundingLevel * std::max(std::abs(phi), 1e-300);
+        if (ratio > o.min_relative_decrease) {
+          accepted = true;
+          failed_since_success = false;
+          lambda_ *= std::max(o.damping_decrease_factor, 1.0 - std::pow(2.0 * ratio - 1.0, 3));
+          lambda_ = std::max(lambda_, o.min_damping);
+          damping_growth = o.damping_increase_factor;
+        } else if (!failed_since_success && predicted >= 0.0 && predicted <= rounding &&
+                   std::abs(decrease) <= rounding) {
+          // Below the rounding level of φ the gain ratio is noise, while the model (built from
+          // gradients, which keep their digits) is not: take the step as it is.
+          accepted = true;
+        }
+      } else {
+        failed_since_success = true;
+        if (++invalid_steps >= o.max_invalid_steps) {
+          status = Status::numerical_failure;
+          message = "terms not finite or not evaluable at the trial points";
+          break;
+        }
+      }
+    }
+
+    if (!accepted) {
+      record();
+      lambda_ *= damping_growth;
+      damping_growth *= 2.0;
+      if (lambda_ > o.max_damping) {
+        // If trial points kept failing, the failures, not the model, stopped the progress.
+        status = failed_since_success ? Status::numerical_failure : Status::stalled;
+        message = failed_since_success ? "terms not finite or not evaluable near the iterate"
+                                       : "damping exceeded max_damping";
+        break;
+      }
+      continue;
+    }
+
+    // ---- accepted ---------------------------------------------------------------------------
+    ++summary.accepted_steps;
+    current_.swap(trial_);  // trial_ now holds the previous point
+    const double phi_before = phi;
+    const double step_norm = (current_.q - trial_.q).norm();
+    linearise();
+    if (mc > 0) update_curvature();
+    combine();
+    phi = merit(current_);
+    if (mc > 0) {
+      violation = current_.c.template lpNorm<Eigen::Infinity>();
+      // φ counts as minimised for this (y, ρ) once its projected gradient is a tenth of the
+      // change a multiplier update would make to it (ρAᵀc).
+      work_.noalias() = current_.A.transpose() * current_.c;
+      const double correction = rho_ * work_.template lpNorm<Eigen::Infinity>();
+      const bool inner_done =
+          projected_norm(current_.q, grad_) <= std::max(o.gradient_tolerance, 0.1 * correction);
+      if (!outer_step(inner_done)) {
+        record();
+        break;
+      }
+    }
+    record();
+    if (violation <= o.constraint_tolerance) {
+      if (std::max(predicted, std::abs(decrease)) <= o.function_tolerance * std::abs(phi_before)) {
+        status = Status::converged;
+        message = "cost change";
+        break;
+      }
+      if (small_step(step_norm)) {
+        status = Status::converged;
+        message = "step size";
+        break;
+      }
+    }
+  }
+
+  // ---- report ----------------------------------------------------------------------------------
+  q = current_.q;
+  summary.final_cost = 0.5 * current_.r.squaredNorm();
+  summary.constraint_violation = violation;
+  summary.gradient_norm = projected_norm(current_.q, grad_);
+  summary.penalty = rho_;
+  summary.damping = lambda_;
+  for (int i = 0; i < n; ++i) summary.active_bounds += is_held(i, grad_[i]) ? 1 : 0;
+  if (mc > 0) {
+    multipliers_ = y_ + rho_ * current_.c;
+    // However the loop ended, a violated constraint at a stationary point of ‖c‖ is infeasible.
+    if (violation > o.constraint_tolerance && status != Status::numerical_failure &&
+        status != Status::infeasible && violation_stationarity() <= 1e-6) {
+      status = Status::infeasible;
+      message = "constraint violation is stationary";
+    }
+  }
+  finish(summary, status, message);
+}
+
+/// One-call convenience: `Solver<N>(options).solve(problem, q)`.
+template <int N>
+Summary solve(const Problem<N>& problem, Vector<N>& q, const Options& options = Options{}) {
+  Solver<N> solver(options);
+  return solver.solve(problem, q);
+}
+
+}  // namespace conga::optim

@@ -1,0 +1,639 @@
+// conga/optim/solver.hpp: problems with known solutions — linear least squares, Rosenbrock,
+// bounded problems against brute-force KKT enumeration, constrained quadratics with known
+// multipliers, minimal-joint-change reaching, infeasible constraints, NaN terms and bad input.
+#include "conga/optim/solver.hpp"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/LU>
+#include <Eigen/QR>
+#include <cmath>
+#include <limits>
+#include <random>
+
+#include "common/jacobian_tester.hpp"
+#include "optim/test_problems.hpp"
+
+namespace conga::optim {
+namespace {
+
+using test::PlanarArm;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// ---- helpers --------------------------------------------------------------------------------
+
+/// r = M q − b as one residual term.
+template <int N>
+auto linear_term(const Eigen::MatrixXd& M, const Eigen::VectorXd& b) {
+  return [M, b](const Vector<N>& q, ValueRef r, JacobianRef<N>* J) {
+    r.noalias() = M * q;
+    r -= b;
+    if (J != nullptr) *J = M;
+  };
+}
+
+/// ‖q − Π(q − ∇f)‖∞ of f = ½‖Mq − b‖² on [lower, upper]: the KKT residual of a bounded LS.
+double bounded_ls_kkt(const Eigen::MatrixXd& M,
+                      const Eigen::VectorXd& b,
+                      const Eigen::VectorXd& q,
+                      const Eigen::VectorXd& lower,
+                      const Eigen::VectorXd& upper) {
+  const Eigen::VectorXd g = M.transpose() * (M * q - b);
+  return (q - (q - g).cwiseMax(lower).cwiseMin(upper)).lpNorm<Eigen::Infinity>();
+}
+
+/// Exact minimiser of ½‖Mq − b‖² on a box (M full column rank) by enumerating which variables
+/// sit at which bound: the unique assignment whose solution is feasible and satisfies KKT.
+Eigen::VectorXd bounded_ls_by_enumeration(const Eigen::MatrixXd& M,
+                                          const Eigen::VectorXd& b,
+                                          const Eigen::VectorXd& lower,
+                                          const Eigen::VectorXd& upper) {
+  const int n = static_cast<int>(M.cols());
+  int combos = 1;
+  for (int i = 0; i < n; ++i) combos *= 3;
+  for (int code = 0; code < combos; ++code) {
+    Eigen::VectorXd q = Eigen::VectorXd::Zero(n);
+    std::vector<int> free;
+    int c = code;
+    for (int i = 0; i < n; ++i, c /= 3) {
+      if (c % 3 == 0) free.push_back(i);
+      if (c % 3 == 1) q[i] = lower[i];
+      if (c % 3 == 2) q[i] = upper[i];
+    }
+    if (!free.empty()) {
+      Eigen::MatrixXd MF(M.rows(), static_cast<Eigen::Index>(free.size()));
+      for (std::size_t k = 0; k < free.size(); ++k)
+        MF.col(static_cast<Eigen::Index>(k)) = M.col(free[k]);
+      const Eigen::VectorXd rhs = b - M * q;
+      const Eigen::VectorXd qF = MF.householderQr().solve(rhs);
+      for (std::size_t k = 0; k < free.size(); ++k) q[free[k]] = qF[static_cast<Eigen::Index>(k)];
+    }
+    if ((q.array() < lower.array() - 1e-12).any() || (q.array() > upper.array() + 1e-12).any())
+      continue;
+    if (bounded_ls_kkt(M, b, q, lower, upper) <= 1e-9) return q;
+  }
+  ADD_FAILURE() << "no KKT point found by enumeration";
+  return Eigen::VectorXd::Zero(n);
+}
+
+// ---- the test problems' own Jacobians --------------------------------------------------------
+
+TEST(TestProblems, JacobiansMatchCentralDifferences) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-2.0, 2.0);
+  PlanarArm<3> arm{{0.7, 0.5, 0.3}, {0.1, -0.2}};
+  const auto check = [&](auto term, int rows, int n, const char* what) {
+    for (int trial = 0; trial < 200; ++trial) {
+      Eigen::VectorXd q(n);
+      for (int i = 0; i < n; ++i) q[i] = u(rng);
+      Eigen::VectorXd r(rows);
+      StackedJacobian<Eigen::Dynamic> J = StackedJacobian<Eigen::Dynamic>::Zero(rows, n);
+      JacobianRef<Eigen::Dynamic> ref(J);
+      term(q, r, &ref);
+      const Eigen::MatrixXd numeric = conga::test::central_difference(
+          [&](const Eigen::VectorXd& x) {
+            Eigen::VectorXd v(rows);
+            term(x, v, nullptr);
+            return v;
+          },
+          q);
+      ASSERT_TRUE(conga::test::jacobian_near(J, numeric, 1e-7, what));
+    }
+  };
+  check(test::rosenbrock_term<Eigen::Dynamic>(), 2, 2, "rosenbrock");
+  check(test::reach_term<Eigen::Dynamic, 3>(arm, {0.5, 0.5}, 1), 2, 5, "planar reach");
+  check(test::redundant_reach_term<Eigen::Dynamic, 3>(arm, {0.5, 0.5}, 3), 6, 3, "redundant reach");
+}
+
+// ---- unconstrained ---------------------------------------------------------------------------
+
+TEST(Solver, LinearLeastSquaresMatchesQR) {
+  std::mt19937 rng(1);
+  std::normal_distribution<double> g;
+  const Eigen::MatrixXd M = Eigen::MatrixXd::NullaryExpr(20, 6, [&] { return g(rng); });
+  const Eigen::VectorXd b = Eigen::VectorXd::NullaryExpr(20, [&] { return g(rng); });
+  const Eigen::VectorXd exact = M.householderQr().solve(b);
+  const double exact_cost = 0.5 * (M * exact - b).squaredNorm();
+
+  Problem<> problem(6);
+  problem.add_residual(20, linear_term<Eigen::Dynamic>(M, b));
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(6);
+  const Summary s = solve(problem, q);
+  EXPECT_EQ(s.status, Status::converged) << s.brief_report();
+  EXPECT_LE((q - exact).norm(), 1e-10 * (1.0 + exact.norm()));
+  EXPECT_NEAR(s.final_cost, exact_cost, 1e-12 * exact_cost);
+  EXPECT_LE(s.iterations, 6);
+
+  // The fixed-size variant takes the same path.
+  Problem<6> fixed;
+  fixed.add_residual(20, linear_term<6>(M, b));
+  Vector<6> q6 = Vector<6>::Zero();
+  const Summary s6 = solve(fixed, q6);
+  EXPECT_EQ(s6.status, Status::converged);
+  EXPECT_LE((q6 - q).norm(), 1e-13);
+  EXPECT_EQ(s6.iterations, s.iterations);
+}
+
+TEST(Solver, WeightsScaleTheTerms) {
+  // f = ½·4‖q − a‖² + ½·1‖q − b‖²  →  q* = (4a + b) / 5.
+  const Eigen::Vector3d a(1, 2, 3), b(-1, 0, 5);
+  Problem<3> problem;
+  problem.add_residual(3, test::displacement_term<3>(a), 4.0);
+  problem.add_residual(3, test::displacement_term<3>(b), 1.0);
+  Vector<3> q = Vector<3>::Zero();
+  const Summary s = solve(problem, q);
+  EXPECT_EQ(s.status, Status::converged);
+  EXPECT_LE((q - (4.0 * a + b) / 5.0).norm(), 1e-12);
+  EXPECT_NEAR(s.final_cost, 0.5 * 4.0 * (q - a).squaredNorm() + 0.5 * (q - b).squaredNorm(), 1e-14);
+}
+
+TEST(Solver, RosenbrockFromStandardStarts) {
+  for (const Eigen::Vector2d& start :
+       {Eigen::Vector2d(-1.2, 1.0), Eigen::Vector2d(-1.2, -1.0), Eigen::Vector2d(2.0, 2.0),
+        Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(-1.5, 2.0)}) {
+    Problem<2> problem;
+    problem.add_residual(2, test::rosenbrock_term<2>());
+    Vector<2> q = start;
+    const Summary s = solve(problem, q);
+    EXPECT_EQ(s.status, Status::converged) << start.transpose() << ": " << s.brief_report();
+    EXPECT_LE((q - Eigen::Vector2d(1, 1)).norm(), 1e-9) << start.transpose();
+    EXPECT_LE(s.final_cost, 1e-18);
+    EXPECT_LE(s.iterations, 60);
+    // The merit function of an unconstrained problem is f, so the history never increases.
+    ASSERT_EQ(s.cost_history.size(), static_cast<std::size_t>(s.iterations) + 1);
+    for (std::size_t k = 1; k < s.cost_history.size(); ++k)
+      EXPECT_LE(s.cost_history[k], s.cost_history[k - 1]);
+  }
+}
+
+TEST(Solver, ExtendedRosenbrockFixedAndDynamicAgree) {
+  Problem<14> fixed;
+  Problem<> dynamic(14);
+  Vector<14> q_fixed;
+  Eigen::VectorXd q_dynamic(14);
+  for (int k = 0; k < 7; ++k) {
+    fixed.add_residual(2, test::rosenbrock_term<14>(2 * k));
+    dynamic.add_residual(2, test::rosenbrock_term<Eigen::Dynamic>(2 * k));
+    q_fixed[2 * k] = q_dynamic[2 * k] = -1.2;
+    q_fixed[2 * k + 1] = q_dynamic[2 * k + 1] = 1.0;
+  }
+  const Summary a = solve(fixed, q_fixed);
+  const Summary b = solve(dynamic, q_dynamic);
+  EXPECT_EQ(a.status, Status::converged) << a.brief_report();
+  EXPECT_EQ(b.status, Status::converged) << b.brief_report();
+  EXPECT_LE((q_fixed - Vector<14>::Ones()).norm(), 1e-9);
+  EXPECT_LE((q_fixed - q_dynamic).norm(), 1e-12);
+  EXPECT_EQ(a.iterations, b.iterations);
+}
+
+TEST(Solver, RedundantZeroResidualReach) {
+  // Two rows, three joints: a reachable target is met exactly.
+  PlanarArm<3> arm{{0.7, 0.5, 0.3}, {0, 0}};
+  Problem<3> problem;
+  problem.add_residual(2, test::reach_term<3, 3>(arm, {0.4, 0.9}));
+  Vector<3> q(0.1, 0.2, 0.3);
+  const Summary s = solve(problem, q);
+  EXPECT_EQ(s.status, Status::converged) << s.brief_report();
+  EXPECT_LE(s.final_cost, 1e-24);
+}
+
+TEST(Solver, MaxIterationsStopsAndReportsHistory) {
+  Problem<2> problem;
+  problem.add_residual(2, test::rosenbrock_term<2>());
+  Options options;
+  options.max_iterations = 3;
+  Vector<2> q(-1.2, 1.0);
+  const Summary s = solve(problem, q, options);
+  EXPECT_EQ(s.status, Status::max_iterations);
+  EXPECT_EQ(s.iterations, 3);
+  EXPECT_EQ(s.cost_history.size(), 4u);
+  EXPECT_TRUE(q.allFinite());
+  EXPECT_NEAR(s.final_cost, problem.cost(q), 1e-15);
+}
+
+// ---- box limits ------------------------------------------------------------------------------
+
+TEST(Solver, InactiveBoundsChangeNothing) {
+  Problem<2> free_problem, boxed;
+  free_problem.add_residual(2, test::rosenbrock_term<2>());
+  boxed.add_residual(2, test::rosenbrock_term<2>());
+  boxed.set_bounds(Vector<2>(-5, -5), Vector<2>(5, 5));
+  Vector<2> a(-1.2, 1.0), b(-1.2, 1.0);
+  const Summary sa = solve(free_problem, a);
+  const Summary sb = solve(boxed, b);
+  EXPECT_EQ(sb.status, Status::converged);
+  EXPECT_EQ(sb.active_bounds, 0);
+  EXPECT_LE((a - b).norm(), 1e-12);
+  EXPECT_EQ(sa.iterations, sb.iterations);
+}
+
+TEST(Solver, ActiveBoundIsAKktPoint) {
+  // Rosenbrock with x ≤ 0.5: the minimiser is (0.5, 0.25), f = ½(1 − 0.5)², and ∂f/∂x < 0 there.
+  Problem<2> problem;
+  problem.add_residual(2, test::rosenbrock_term<2>());
+  problem.set_bounds(Vector<2>(-kInf, -kInf), Vector<2>(0.5, kInf));
+  Vector<2> q(-1.2, 1.0);
+  const Summary s = solve(problem, q);
+  EXPECT_EQ(s.status, Status::converged) << s.brief_report();
+  EXPECT_EQ(q[0], 0.5);
+  EXPECT_NEAR(q[1], 0.25, 1e-10);
+  EXPECT_NEAR(s.final_cost, 0.125, 1e-12);
+  EXPECT_EQ(s.active_bounds, 1);
+  EXPECT_LE(s.gradient_norm, 1e-10);
+}
+
+TEST(Solver, BoundedLinearLeastSquaresMatchesEnumeration) {
+  std::mt19937 rng(3);
+  std::normal_distribution<double> g;
+  int with_active = 0;
+  for (int instance = 0; instance < 30; ++instance) {
+    const Eigen::MatrixXd M = Eigen::MatrixXd::NullaryExpr(8, 5, [&] { return g(rng); });
+    const Eigen::VectorXd b = Eigen::VectorXd::NullaryExpr(8, [&] { return 2.0 * g(rng); });
+    Eigen::VectorXd lower(5), upper(5);
+    for (int i = 0; i < 5; ++i) {
+      const double centre = 0.5 * g(rng), half = 0.2 + std::abs(0.5 * g(rng));
+      lower[i] = centre - half;
+      upper[i] = centre + half;
+    }
+    const Eigen::VectorXd exact = bounded_ls_by_enumeration(M, b, lower, upper);
+    Problem<> problem(5);
+    problem.add_residual(8, linear_term<Eigen::Dynamic>(M, b));
+    problem.set_bounds(lower, upper);
+    Eigen::VectorXd q = 0.5 * (lower + upper);
+    const Summary s = solve(problem, q);
+    EXPECT_EQ(s.status, Status::converged) << instance << ": " << s.brief_report();
+    EXPECT_LE((q - exact).norm(), 1e-9) << instance;
+    EXPECT_LE(bounded_ls_kkt(M, b, q, lower, upper), 1e-9) << instance;
+    EXPECT_TRUE(((q.array() >= lower.array()) && (q.array() <= upper.array())).all());
+    with_active += s.active_bounds > 0 ? 1 : 0;
+  }
+  EXPECT_GE(with_active, 15);  // the instances do exercise active bounds
+}
+
+TEST(Solver, StartOutsideTheBoxIsProjected) {
+  Problem<2> problem;
+  problem.add_residual(2, test::displacement_term<2>(Vector<2>(0, 0)));
+  problem.set_bounds(Vector<2>(-2, -2), Vector<2>(2, 2));
+  Vector<2> q(10, -10);
+  const Summary s = solve(problem, q);
+  EXPECT_DOUBLE_EQ(s.initial_cost, 0.5 * 8.0);
+  EXPECT_EQ(s.status, Status::converged);
+  EXPECT_LE(q.norm(), 1e-12);
+}
+
+// ---- equality constraints ----------------------------------------------------------------------
+
+/// min ½‖q − a‖² s.t. Bq = d: q* = a − Bᵀy*, y* = (BBᵀ)⁻¹(Ba − d) for L = f + yᵀ(Bq − d).
+TEST(Solver, ConstrainedQuadraticHasTheKnownKktSolution) {
+  std::mt19937 rng(5);
+  std::normal_distribution<double> g;
+  for (int instance = 0; instance < 10; ++instance) {
+    const Eigen::MatrixXd B = Eigen::MatrixXd::NullaryExpr(2, 5, [&] { return g(rng); });
+    const Eigen::VectorXd a = Eigen::VectorXd::NullaryExpr(5, [&] { return g(rng); });
+    const Eigen::VectorXd d = Eigen::VectorXd::NullaryExpr(2, [&] { return g(rng); });
+    const Eigen::VectorXd y = (B * B.transpose()).ldlt().solve(B * a - d);
+    const Eigen::VectorXd exact = a - B.transpose() * y;
+
+    Problem<> problem(5);
+    problem.add_residual(5, test::displacement_term<Eigen::Dynamic>(a));
+    problem.add_constraint(2, linear_term<Eigen::Dynamic>(B, d));
+    Solver<> solver;
+    Eigen::VectorXd q = Eigen::VectorXd::Zero(5);
+    const Summary s = solver.solve(problem, q);
+    EXPECT_EQ(s.status, Status::converged) << s.brief_report();
+    EXPECT_LE(s.constraint_violation, 1e-10);
+    EXPECT_LE((q - exact).norm(), 1e-9) << instance;
+    EXPECT_LE((solver.multipliers() - y).norm(), 1e-7 * (1.0 + y.norm())) << instance;
+  }
+}
+
+TEST(Solver, RankDeficientConstraintsGiveTheSameSolution) {
+  // Rows [B; 2·B.row(0); B.row(0) + B.row(1)]: four rows of rank 2.
+  std::mt19937 rng(6);
+  std::normal_distribution<double> g;
+  const Eigen::MatrixXd B = Eigen::MatrixXd::NullaryExpr(2, 5, [&] { return g(rng); });
+  const Eigen::VectorXd a = Eigen::VectorXd::NullaryExpr(5, [&] { return g(rng); });
+  const Eigen::VectorXd d = Eigen::VectorXd::NullaryExpr(2, [&] { return g(rng); });
+  Eigen::MatrixXd B4(4, 5);
+  B4 << B, 2.0 * B.row(0), B.row(0) + B.row(1);
+  Eigen::VectorXd d4(4);
+  d4 << d, 2.0 * d[0], d[0] + d[1];
+  const Eigen::VectorXd exact = a - B.transpose() * (B * B.transpose()).ldlt().solve(B * a - d);
+
+  Problem<> problem(5);
+  problem.add_residual(5, test::displacement_term<Eigen::Dynamic>(a));
+  problem.add_constraint(4, linear_term<Eigen::Dynamic>(B4, d4));
+  Solver<> solver;
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(5);
+  const Summary s = solver.solve(problem, q);
+  EXPECT_EQ(s.status, Status::converged) << s.brief_report();
+  EXPECT_LE(s.constraint_violation, 1e-10);
+  EXPECT_LE((q - exact).norm(), 1e-9);
+  // The multipliers are the minimum-norm ones: orthogonal to the null space of B4ᵀ.
+  const Eigen::MatrixXd null_left = B4.transpose().fullPivLu().kernel();
+  EXPECT_LE((null_left.transpose() * solver.multipliers()).norm(), 1e-6);
+}
+
+TEST(Solver, ProjectionOntoTheUnitSphere) {
+  // min ½‖q − a‖² s.t. ‖q‖² − 1 = 0  →  q* = a/‖a‖.
+  const Eigen::Vector3d a(0.3, -2.0, 1.1);
+  Problem<3> problem;
+  problem.add_residual(3, test::displacement_term<3>(a));
+  problem.add_constraint(1, [](const Vector<3>& q, ValueRef c, JacobianRef<3>* J) {
+    c[0] = q.squaredNorm() - 1.0;
+    if (J != nullptr) *J = 2.0 * q.transpose();
+  });
+  Vector<3> q(1.0, 0.0, 0.0);
+  const Summary s = solve(problem, q);
+  EXPECT_EQ(s.status, Status::converged) << s.brief_report();
+  EXPECT_LE((q - a.normalized()).norm(), 1e-9);
+  EXPECT_LE(s.constraint_violation, 1e-10);
+}
+
+TEST(Solver, HockSchittkowski6) {
+  // min (1 − x₁)² s.t. 10(x₂ − x₁²) = 0 from (−1.2, 1): solution (1, 1), f = 0.
+  Problem<2> problem;
+  problem.add_residual(
+      1,
+      [](const Vector<2>& x, ValueRef r, JacobianRef<2>* J) {
+        r[0] = 1.0 - x[0];
+        if (J != nullptr) (*J)(0, 0) = -1.0;
+      },
+      2.0);
+  problem.add_constraint(1, [](const Vector<2>& x, ValueRef c, JacobianRef<2>* J) {
+    c[0] = 10.0 * (x[1] - x[0] * x[0]);
+    if (J != nullptr) {
+      (*J)(0, 0) = -20.0 * x[0];
+      (*J)(0, 1) = 10.0;
+    }
+  });
+  Vector<2> x(-1.2, 1.0);
+  const Summary s = solve(problem, x);
+  EXPECT_EQ(s.status, Status::converged) << s.brief_report();
+  EXPECT_LE((x - Eigen::Vector2d(1, 1)).norm(), 1e-8);
+  EXPECT_LE(s.constraint_violation, 1e-10);
+}
+
+TEST(Solver, ConstraintWithActiveBound) {
+  // min ½‖q‖² s.t. q₀ + q₁ = 1, q₀ ≤ 0.2  →  (0.2, 0.8) (unbounded it would be (0.5, 0.5)).
+  Problem<2> problem;
+  problem.add_residual(2, test::displacement_term<2>(Vector<2>::Zero()));
+  problem.add_constraint(1, [](const Vector<2>& q, ValueRef c, JacobianRef<2>* J) {
+    c[0] = q[0] + q[1] - 1.0;
+    if (J != nullptr) J->setOnes();
+  });
+  problem.set_upper_bound(0, 0.2);
+  Vector<2> q(0.0, 0.0);
+  const Summary s = solve(problem, q);
+  EXPECT_EQ(s.status, Status::converged) << s.brief_report();
+  EXPECT_EQ(q[0], 0.2);
+  EXPECT_NEAR(q[1], 0.8, 1e-10);
+  EXPECT_EQ(s.active_bounds, 1);
+}
+
+/// Minimal joint change subject to reaching (the eq. 23 pattern): at the solution c = 0 and
+/// q − q0 ∈ range(Aᵀ), i.e. its component along the constraint surface vanishes.
+TEST(Solver, MinimalJointChangeReachIsTightAndKkt) {
+  PlanarArm<3> arm{{0.7, 0.5, 0.3}, {0, 0}};
+  const Vector<3> q0(0.3, 0.6, -0.4);
+  for (const Eigen::Vector2d& target :
+       {Eigen::Vector2d(0.9, 0.6), Eigen::Vector2d(-0.4, 0.9), Eigen::Vector2d(0.2, -1.1)}) {
+    Problem<3> problem;
+    problem.add_residual(3, test::displacement_term<3>(q0));
+    problem.add_constraint(2, test::reach_term<3, 3>(arm, target));
+    Vector<3> q = q0;
+    const Summary s = solve(problem, q);
+    EXPECT_EQ(s.status, Status::converged) << target.transpose() << ": " << s.brief_report();
+    EXPECT_LE(s.constraint_violation, 1e-10);
+    Eigen::Matrix<double, 2, 3> A;
+    arm.end_point(q, &A);
+    const Eigen::Vector3d tangent = A.fullPivLu().kernel().col(0).normalized();
+    EXPECT_LE(std::abs(tangent.dot(q - q0)), 1e-8) << target.transpose();
+    EXPECT_LE(s.iterations, 40);
+  }
+}
+
+TEST(Solver, RedundantMultivectorLikeConstraintMatchesTheIndependentOne) {
+  PlanarArm<3> arm{{0.7, 0.5, 0.3}, {0, 0}};
+  const Vector<3> q0(0.3, 0.6, -0.4);
+  const Eigen::Vector2d target(0.9, 0.6);
+  Problem<3> plain, redundant;
+  plain.add_residual(3, test::displacement_term<3>(q0));
+  plain.add_constraint(2, test::reach_term<3, 3>(arm, target));
+  redundant.add_residual(3, test::displacement_term<3>(q0));
+  redundant.add_constraint(16, test::redundant_reach_term<3, 3>(arm, target, 8));  // rank 2 of 16
+  Vector<3> a = q0, b = q0;
+  const Summary sa = solve(plain, a);
+  const Summary sb = solve(redundant, b);
+  EXPECT_EQ(sa.status, Status::converged);
+  EXPECT_EQ(sb.status, Status::converged) << sb.brief_report();
+  EXPECT_LE(sb.constraint_violation, 1e-10);
+  EXPECT_LE((a - b).norm(), 1e-8);
+}
+
+TEST(Solver, UnconstrainedArmStaysPut) {
+  // Two 3-joint arms, both in the displacement objective, only arm 1 in the constraint: arm 2
+  // has no reason to move and must not (the paper's reach_point claim in miniature).
+  PlanarArm<3> arm{{0.7, 0.5, 0.3}, {0, 0}};
+  Vector<6> q0;
+  q0 << 0.3, 0.6, -0.4, -0.2, 0.5, 0.1;
+  Problem<6> problem;
+  problem.add_residual(6, test::displacement_term<6>(q0));
+  problem.add_constraint(2, test::reach_term<6, 3>(arm, {0.9, 0.6}, 0));
+  Vector<6> q = q0;
+  const Summary s = solve(problem, q);
+  EXPECT_EQ(s.status, Status::converged) << s.brief_report();
+  EXPECT_GE((q - q0).head<3>().norm(), 0.1);
+  EXPECT_LE((q - q0).tail<3>().norm(), 1e-12);
+}
+
+TEST(Solver, UnreachableTargetIsInfeasibleWithBestEffort) {
+  // Links 1 + 1 cannot reach (3, 0): the best effort stretches the arm towards it.
+  PlanarArm<2> arm{{1.0, 1.0}, {0, 0}};
+  Problem<2> problem;
+  problem.add_residual(2, test::displacement_term<2>(Vector<2>(0.4, 0.8)));
+  problem.add_constraint(2, test::reach_term<2, 2>(arm, {3.0, 0.0}));
+  Vector<2> q(0.4, 0.8);
+  const Summary s = solve(problem, q);
+  EXPECT_EQ(s.status, Status::infeasible) << s.brief_report();
+  ASSERT_TRUE(q.allFinite());
+  EXPECT_TRUE(std::isfinite(s.final_cost));
+  EXPECT_GE(s.constraint_violation, 1.0 - 1e-9);
+  const Eigen::Vector2d p = arm.end_point(q, static_cast<Eigen::Matrix2d*>(nullptr));
+  EXPECT_LE((p - Eigen::Vector2d(2.0, 0.0)).norm(), 1e-3) << p.transpose();
+}
+
+TEST(Solver, ContradictoryConstraintsAreInfeasible) {
+  // q₀ = 1 and q₀ = 2 at once: the best effort is the least-squares compromise q₀ = 1.5.
+  Problem<2> problem;
+  problem.add_residual(2, test::displacement_term<2>(Vector<2>(0.0, 0.3)));
+  problem.add_constraint(2, [](const Vector<2>& q, ValueRef c, JacobianRef<2>* J) {
+    c[0] = q[0] - 1.0;
+    c[1] = q[0] - 2.0;
+    if (J != nullptr) J->col(0).setOnes();
+  });
+  Vector<2> q(0.0, 0.3);
+  const Summary s = solve(problem, q);
+  EXPECT_EQ(s.status, Status::infeasible) << s.brief_report();
+  EXPECT_NEAR(q[0], 1.5, 1e-3);
+  EXPECT_TRUE(std::isfinite(s.final_cost));
+}
+
+// ---- non-finite terms ---------------------------------------------------------------------------
+
+TEST(Solver, NanAtTheStartIsANumericalFailure) {
+  Problem<2> problem;
+  problem.add_residual(2, [](const Vector<2>&, ValueRef r, JacobianRef<2>* J) {
+    r.setConstant(kNaN);
+    if (J != nullptr) J->setZero();
+  });
+  Vector<2> q(0.5, 0.5);
+  const Summary s = solve(problem, q);
+  EXPECT_EQ(s.status, Status::numerical_failure);
+  EXPECT_EQ(q, Vector<2>(0.5, 0.5));
+  EXPECT_EQ(s.evaluations, 1);
+}
+
+TEST(Solver, NanJacobianAtTheStartIsANumericalFailure) {
+  Problem<2> problem;
+  problem.add_residual(2, [](const Vector<2>& q, ValueRef r, JacobianRef<2>* J) {
+    r = q;
+    if (J != nullptr) J->setConstant(kNaN);
+  });
+  Vector<2> q(0.5, 0.5);
+  EXPECT_EQ(solve(problem, q).status, Status::numerical_failure);
+}
+
+TEST(Solver, NanEverywhereButTheStartReturnsTheStart) {
+  const Vector<2> start(-1.2, 1.0);
+  Problem<2> problem;
+  problem.add_residual(2, [start](const Vector<2>& q, ValueRef r, JacobianRef<2>* J) {
+    test::rosenbrock_term<2>()(q, r, J);
+    if (q != start) r[0] = kNaN;
+  });
+  Vector<2> q = start;
+  const Summary s = solve(problem, q);
+  EXPECT_EQ(s.status, Status::numerical_failure) << s.brief_report();
+  EXPECT_EQ(q, start);
+  EXPECT_GE(s.iterations, 1);
+  EXPECT_TRUE(std::isfinite(s.final_cost));
+}
+
+TEST(Solver, RefusingTermIsLikeNan) {
+  Problem<2> problem;
+  problem.add_residual(2, [](const Vector<2>& q, ValueRef r, JacobianRef<2>* J) {
+    test::rosenbrock_term<2>()(q, r, J);
+    return q[0] < -1.0;  // refuses everywhere right of x = −1
+  });
+  Vector<2> q(-1.2, 1.0);
+  const Summary s = solve(problem, q);
+  EXPECT_TRUE(s.status == Status::numerical_failure || s.status == Status::stalled ||
+              s.status == Status::converged)
+      << s.brief_report();
+  EXPECT_TRUE(q.allFinite());
+  EXPECT_LT(q[0], -1.0);
+}
+
+TEST(Solver, NanRegionOnThePathIsStepped) {
+  // The residual is NaN for x < −1.25; the start is beside it and the minimum far from it.
+  Problem<2> problem;
+  problem.add_residual(2, [](const Vector<2>& q, ValueRef r, JacobianRef<2>* J) {
+    test::rosenbrock_term<2>()(q, r, J);
+    if (q[0] < -1.25) r[1] = kNaN;
+  });
+  Vector<2> q(-1.2, 1.0);
+  const Summary s = solve(problem, q);
+  EXPECT_EQ(s.status, Status::converged) << s.brief_report();
+  EXPECT_LE((q - Eigen::Vector2d(1, 1)).norm(), 1e-8);
+}
+
+TEST(Solver, NanConstraintDuringIterations) {
+  Problem<2> problem;
+  problem.add_residual(2, test::displacement_term<2>(Vector<2>(0, 0)));
+  problem.add_constraint(1, [](const Vector<2>& q, ValueRef c, JacobianRef<2>* J) {
+    c[0] = q[0] + q[1] - 1.0;
+    if (J != nullptr) J->setOnes();
+    if (q[0] > 0.1) c[0] = kNaN;  // the solution (0.5, 0.5) lies in the NaN region
+  });
+  Vector<2> q(0.0, 0.0);
+  const Summary s = solve(problem, q);
+  EXPECT_NE(s.status, Status::converged);
+  EXPECT_TRUE(q.allFinite());
+  EXPECT_LE(q[0], 0.1);
+  EXPECT_TRUE(std::isfinite(s.final_cost));
+}
+
+// ---- bad input --------------------------------------------------------------------------------
+
+TEST(Solver, BadInputIsReportedWithoutEvaluating) {
+  int calls = 0;
+  const auto counted = [&calls](const Eigen::VectorXd& q, ValueRef r,
+                                JacobianRef<Eigen::Dynamic>* J) {
+    ++calls;
+    r = q;
+    if (J != nullptr) J->setIdentity();
+  };
+  const auto expect_bad = [&](Problem<>& problem, Eigen::VectorXd q, const Options& options,
+                              const char* what) {
+    calls = 0;
+    const Eigen::VectorXd before = q;
+    const Summary s = solve(problem, q, options);
+    EXPECT_EQ(s.status, Status::bad_input) << what;
+    EXPECT_FALSE(s.message.empty()) << what;
+    EXPECT_EQ(calls, 0) << what;
+    EXPECT_EQ(s.evaluations, 0) << what;
+    EXPECT_TRUE(before.size() == q.size() &&
+                (before.array() == q.array() || before.array().isNaN()).all())
+        << what;
+    EXPECT_NE(s.brief_report().find("bad_input"), std::string::npos);
+  };
+  Problem<> problem(3);
+  problem.add_residual(3, counted);
+  const Options ok;
+  expect_bad(problem, Eigen::VectorXd::Zero(2), ok, "start of the wrong size");
+  expect_bad(problem, Eigen::Vector3d(0, kNaN, 0), ok, "NaN start");
+  expect_bad(problem, Eigen::Vector3d(0, kInf, 0), ok, "infinite start");
+  Options bad_options;
+  bad_options.initial_damping = -1.0;
+  expect_bad(problem, Eigen::VectorXd::Zero(3), bad_options, "invalid options");
+
+  Problem<> crossed(3);
+  crossed.add_residual(3, counted);
+  crossed.set_bounds(Eigen::Vector3d(0, 1, 0), Eigen::Vector3d(1, 0, 1));
+  expect_bad(crossed, Eigen::VectorXd::Zero(3), ok, "lower > upper");
+
+  Problem<> nan_bound(3);
+  nan_bound.add_residual(3, counted);
+  nan_bound.set_lower_bound(1, kNaN);
+  expect_bad(nan_bound, Eigen::VectorXd::Zero(3), ok, "NaN bound");
+
+  Problem<> wrong_bounds(3);
+  wrong_bounds.add_residual(3, counted);
+  wrong_bounds.set_bounds(Eigen::VectorXd::Zero(2), Eigen::VectorXd::Ones(2));
+  expect_bad(wrong_bounds, Eigen::VectorXd::Zero(3), ok, "bounds of the wrong size");
+
+  Problem<> empty(3);
+  expect_bad(empty, Eigen::VectorXd::Zero(3), ok, "no terms");
+}
+
+TEST(Solver, OneSolverServesProblemsOfDifferentShapes) {
+  Solver<> solver;
+  Problem<> small(2), large(14);
+  small.add_residual(2, test::rosenbrock_term<Eigen::Dynamic>());
+  for (int k = 0; k < 7; ++k) large.add_residual(2, test::rosenbrock_term<Eigen::Dynamic>(2 * k));
+  Eigen::VectorXd a = Eigen::Vector2d(-1.2, 1.0), b = Eigen::VectorXd::Constant(14, 0.5);
+  Summary summary;
+  solver.solve(small, a, summary);
+  EXPECT_EQ(summary.status, Status::converged);
+  solver.solve(large, b, summary);
+  EXPECT_EQ(summary.status, Status::converged);
+  EXPECT_LE((b - Eigen::VectorXd::Ones(14)).norm(), 1e-9);
+  a = Eigen::Vector2d(2.0, 2.0);
+  solver.solve(small, a, summary);
+  EXPECT_EQ(summary.status, Status::converged);
+  EXPECT_LE((a - Eigen::Vector2d(1, 1)).norm(), 1e-9);
+}
+
+}  // namespace
+}  // namespace conga::optim
