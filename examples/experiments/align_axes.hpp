@@ -104,12 +104,14 @@ inline Configuration tilted_start() {
 }
 
 /// Solver settings of experiment C. λ₀ = 1 instead of the default 1e-4: with nearly undamped
-/// first steps our solver jumps towards a farther solution of eq. 24 (joint change 1.91 rad
-/// instead of 1.25) and stalls there at |c| ≈ 1e-7; damped first steps follow the nearest one.
-/// Ceres (trust radius 1/λ₀) reaches the nearest one either way.
+/// first steps our solver jumps towards a farther solution of eq. 24 (joint change 1.94 rad
+/// instead of 1.25) and stalls there at |c| ≈ 1e-8 ("infeasible"); damped first steps follow
+/// the nearest one, in ≈ 115 iterations, hence the limit of 300. Ceres (trust radius 1/λ₀)
+/// reaches the nearest one either way.
 inline optim::Options align_axes_options() {
   optim::Options options;
   options.initial_damping = 1.0;
+  options.max_iterations = 300;
   return options;
 }
 
