@@ -170,7 +170,8 @@ void BM_conga_forward_crba(benchmark::State& state) {
   const auto& in = inputs();
   std::size_t k = 0;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(forward_dynamics_crba(model, data, in.q[k], in.v[k], in.tau[k]).data());
+    benchmark::DoNotOptimize(
+        forward_dynamics_crba(model, data, in.q[k], in.v[k], in.tau[k]).data());
     benchmark::ClobberMemory();
     k = (k + 1) % kInputs;
   }
@@ -293,17 +294,19 @@ int main(int argc, char** argv) {
   for (int k = 0; k < kInputs; ++k) {
     const Results ours = conga_results(in.q[k], in.v[k], in.a[k], in.tau[k]);
 #if defined(CONGA_HAVE_PINOCCHIO)
-    worst_pinocchio = std::max(
-        worst_pinocchio, worst_difference(pinocchio_results(in.q[k], in.v[k], in.a[k], in.tau[k]), ours));
+    worst_pinocchio =
+        std::max(worst_pinocchio,
+                 worst_difference(pinocchio_results(in.q[k], in.v[k], in.a[k], in.tau[k]), ours));
 #endif
 #if defined(CONGA_HAVE_KDL)
-    worst_kdl =
-        std::max(worst_kdl, worst_difference(kdl_results(in.q[k], in.v[k], in.a[k], in.tau[k]), ours));
+    worst_kdl = std::max(worst_kdl,
+                         worst_difference(kdl_results(in.q[k], in.v[k], in.a[k], in.tau[k]), ours));
 #endif
   }
 #if defined(CONGA_HAVE_PINOCCHIO)
-  std::printf("check: conga vs Pinocchio, worst difference %.3g (g, C q̇ + g, τ, M absolute; q̈ relative)\n",
-              worst_pinocchio);
+  std::printf(
+      "check: conga vs Pinocchio, worst difference %.3g (g, C q̇ + g, τ, M absolute; q̈ relative)\n",
+      worst_pinocchio);
 #else
   std::printf("check: Pinocchio not found, not compared\n");
 #endif

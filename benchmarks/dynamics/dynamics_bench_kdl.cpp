@@ -25,8 +25,8 @@ KDL::Chain build_kdl_panda() {
     const Eigen::Matrix3d& R = b.origin_rotation;
     const Eigen::Vector3d& p = b.origin_translation;
     const Eigen::Vector3d axis = R * b.axis;
-    const KDL::Frame tip(KDL::Rotation(R(0, 0), R(0, 1), R(0, 2), R(1, 0), R(1, 1), R(1, 2), R(2, 0),
-                                       R(2, 1), R(2, 2)),
+    const KDL::Frame tip(KDL::Rotation(R(0, 0), R(0, 1), R(0, 2), R(1, 0), R(1, 1), R(1, 2),
+                                       R(2, 0), R(2, 1), R(2, 2)),
                          KDL::Vector(p.x(), p.y(), p.z()));
     const KDL::Joint joint("joint" + std::to_string(i + 1), KDL::Vector(p.x(), p.y(), p.z()),
                            KDL::Vector(axis.x(), axis.y(), axis.z()), KDL::Joint::RotAxis);

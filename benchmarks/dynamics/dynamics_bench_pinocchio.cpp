@@ -19,10 +19,11 @@ pinocchio::Model build_pinocchio_panda() {
   for (int i = 0; i < 7; ++i) {
     const auto& b = ours.body(i);
     const pinocchio::SE3 placement(b.origin_rotation, b.origin_translation);
-    parent = model.addJoint(parent, pinocchio::JointModelRZ(), placement, "joint" + std::to_string(i + 1));
-    model.appendBodyToJoint(parent,
-                            pinocchio::Inertia(b.inertia.mass, b.inertia.com(), b.inertia.inertia_about_com()),
-                            pinocchio::SE3::Identity());
+    parent = model.addJoint(parent, pinocchio::JointModelRZ(), placement,
+                            "joint" + std::to_string(i + 1));
+    model.appendBodyToJoint(
+        parent, pinocchio::Inertia(b.inertia.mass, b.inertia.com(), b.inertia.inertia_about_com()),
+        pinocchio::SE3::Identity());
   }
   model.gravity.linear(ours.gravity());
   return model;
@@ -48,7 +49,8 @@ void BM_pinocchio_gravity(benchmark::State& state) {
   const auto& in = inputs();
   std::size_t k = 0;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(pinocchio::computeGeneralizedGravity(pin_model(), data, in.q[k]).data());
+    benchmark::DoNotOptimize(
+        pinocchio::computeGeneralizedGravity(pin_model(), data, in.q[k]).data());
     benchmark::ClobberMemory();
     k = (k + 1) % kInputs;
   }
@@ -58,7 +60,8 @@ void BM_pinocchio_nonlinear_effects(benchmark::State& state) {
   const auto& in = inputs();
   std::size_t k = 0;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(pinocchio::nonLinearEffects(pin_model(), data, in.q[k], in.v[k]).data());
+    benchmark::DoNotOptimize(
+        pinocchio::nonLinearEffects(pin_model(), data, in.q[k], in.v[k]).data());
     benchmark::ClobberMemory();
     k = (k + 1) % kInputs;
   }
@@ -80,7 +83,8 @@ void BM_pinocchio_aba(benchmark::State& state) {
   const auto& in = inputs();
   std::size_t k = 0;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(pinocchio::aba(pin_model(), data, in.q[k], in.v[k], in.tau[k], C).data());
+    benchmark::DoNotOptimize(
+        pinocchio::aba(pin_model(), data, in.q[k], in.v[k], in.tau[k], C).data());
     benchmark::ClobberMemory();
     k = (k + 1) % kInputs;
   }
@@ -104,7 +108,8 @@ Results pinocchio_results(const Vec7& q, const Vec7& v, const Vec7& a, const Vec
   r.rnea = pinocchio::rnea(pin_model(), data, q, v, a);
   pinocchio::crba(pin_model(), data, q, pinocchio::Convention::WORLD);
   r.mass = data.M;
-  r.mass.triangularView<Eigen::StrictlyLower>() = r.mass.transpose().triangularView<Eigen::StrictlyLower>();
+  r.mass.triangularView<Eigen::StrictlyLower>() =
+      r.mass.transpose().triangularView<Eigen::StrictlyLower>();
   r.ddq = pinocchio::aba(pin_model(), data, q, v, tau, pinocchio::Convention::LOCAL);
   return r;
 }

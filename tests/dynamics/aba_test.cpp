@@ -37,13 +37,16 @@ TEST_P(AbaOracle, MatchesPinocchio) {
     EXPECT_LT(err, 1e-9);
     worst = std::max(worst, err);
   }
-  std::cout << "[ aba vs pinocchio " << conga::test::variant_key(GetParam()) << " ] worst |Δ| = " << worst
-            << " rad/s²\n";
+  std::cout << "[ aba vs pinocchio " << conga::test::variant_key(GetParam())
+            << " ] worst |Δ| = " << worst << " rad/s²\n";
 }
 
-INSTANTIATE_TEST_SUITE_P(Panda, AbaOracle,
+INSTANTIATE_TEST_SUITE_P(Panda,
+                         AbaOracle,
                          ::testing::Values(PandaVariant::arm_hand, PandaVariant::arm_only),
-                         [](const auto& info) { return std::string(conga::test::variant_key(info.param)); });
+                         [](const auto& info) {
+                           return std::string(conga::test::variant_key(info.param));
+                         });
 
 TEST(Aba, InvertsRneaIncludingTiltedBaseAndExternalWrench) {
   std::mt19937 rng(31);
@@ -101,7 +104,8 @@ TEST(Aba, RunTimeSizedModelAgreesAndFloatIsClose) {
     const Eigen::VectorXd qx = q, vx = v, tx = tau;
     const Vec7 ddq = aba(fixed, df, q, v, tau);
     EXPECT_LT((ddq - aba(dynamic, dd, qx, vx, tx)).cwiseAbs().maxCoeff(), 1e-13);
-    const Eigen::Matrix<float, 7, 1> ddq_f = aba(fixed_f, dfl, q.cast<float>(), v.cast<float>(), tau.cast<float>());
+    const Eigen::Matrix<float, 7, 1> ddq_f =
+        aba(fixed_f, dfl, q.cast<float>(), v.cast<float>(), tau.cast<float>());
     worst_float = std::max(worst_float, conga::test::mixed_error(ddq_f.cast<double>(), ddq));
   }
   // M⁻¹ amplifies rounding by its condition number (≈ 10³ for the Panda).

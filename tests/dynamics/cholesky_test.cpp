@@ -30,7 +30,8 @@ TEST(Cholesky, FactorAndSolveMatchEigenLlt) {
     Eigen::Matrix<double, 7, 1> inv_diag;
     ASSERT_TRUE(cholesky_factor(M, L, inv_diag));
     const Eigen::Matrix<double, 7, 7> Lower = L.triangularView<Eigen::Lower>();
-    EXPECT_LT((Lower * Lower.transpose() - M).cwiseAbs().maxCoeff(), 1e-12 * (1 + M.cwiseAbs().maxCoeff()));
+    EXPECT_LT((Lower * Lower.transpose() - M).cwiseAbs().maxCoeff(),
+              1e-12 * (1 + M.cwiseAbs().maxCoeff()));
     Eigen::Matrix<double, 7, 1> b;
     for (int i = 0; i < 7; ++i) b[i] = std::normal_distribution<double>(0, 1)(rng);
     Eigen::Matrix<double, 7, 1> x = b;

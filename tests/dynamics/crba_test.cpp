@@ -37,13 +37,16 @@ TEST_P(CrbaOracle, MassMatrixMatchesPinocchio) {
     EXPECT_LT(err, 1e-9);
     worst = std::max(worst, err);
   }
-  std::cout << "[ crba vs pinocchio " << conga::test::variant_key(GetParam()) << " ] worst |Δ| = " << worst
-            << " kg·m²\n";
+  std::cout << "[ crba vs pinocchio " << conga::test::variant_key(GetParam())
+            << " ] worst |Δ| = " << worst << " kg·m²\n";
 }
 
-INSTANTIATE_TEST_SUITE_P(Panda, CrbaOracle,
+INSTANTIATE_TEST_SUITE_P(Panda,
+                         CrbaOracle,
                          ::testing::Values(PandaVariant::arm_hand, PandaVariant::arm_only),
-                         [](const auto& info) { return std::string(conga::test::variant_key(info.param)); });
+                         [](const auto& info) {
+                           return std::string(conga::test::variant_key(info.param));
+                         });
 
 TEST(Crba, SymmetricPositiveDefiniteAtRandomConfigurations) {
   std::mt19937 rng(21);
@@ -98,7 +101,8 @@ TEST(Crba, IndependentOfBasePoseAndGravity) {
   model.set_base(conga::test::random_rotation(rng), Eigen::Vector3d(1, 2, 3));
   model.set_gravity(Eigen::Vector3d(1, -2, 3));
   const Vec7 q = conga::test::random_panda_q(rng);
-  EXPECT_EQ((mass_matrix(model, data, q) - mass_matrix(upright, data_up, q)).cwiseAbs().maxCoeff(), 0.0);
+  EXPECT_EQ((mass_matrix(model, data, q) - mass_matrix(upright, data_up, q)).cwiseAbs().maxCoeff(),
+            0.0);
 }
 
 TEST(Crba, RunTimeSizedModelAgrees) {
@@ -110,7 +114,8 @@ TEST(Crba, RunTimeSizedModelAgrees) {
   std::mt19937 rng(25);
   const Vec7 q = conga::test::random_panda_q(rng);
   const Eigen::VectorXd qx = q;
-  EXPECT_LT((mass_matrix(fixed, df, q) - mass_matrix(dynamic, dd, qx)).cwiseAbs().maxCoeff(), 1e-15);
+  EXPECT_LT((mass_matrix(fixed, df, q) - mass_matrix(dynamic, dd, qx)).cwiseAbs().maxCoeff(),
+            1e-15);
 }
 
 TEST(Crba, FloatAgreesWithDouble) {

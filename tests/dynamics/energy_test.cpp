@@ -21,7 +21,8 @@ TEST(Energy, PotentialEnergyFollowsTheWorldCentreOfMass) {
   model.set_base(Eigen::Matrix3d::Identity(), Eigen::Vector3d(5, -3, 1));
   EXPECT_NEAR(potential_energy(model, data, q) - U0, 16.062132 * 9.81, 1e-10);
   // Turning the base about the vertical does not change U.
-  model.set_base(Eigen::AngleAxisd(1.0, Eigen::Vector3d::UnitZ()).toRotationMatrix(), Eigen::Vector3d::Zero());
+  model.set_base(Eigen::AngleAxisd(1.0, Eigen::Vector3d::UnitZ()).toRotationMatrix(),
+                 Eigen::Vector3d::Zero());
   EXPECT_NEAR(potential_energy(model, data, q), U0, 1e-12);
   // Joint 1 is vertical: it cannot change U either.
   Vec7 q1 = q;

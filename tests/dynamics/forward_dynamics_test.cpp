@@ -46,9 +46,12 @@ TEST_P(ForwardDynamicsOracle, MatchesPinocchioAba) {
             << " ] worst |Δ| = " << worst << " rad/s²\n";
 }
 
-INSTANTIATE_TEST_SUITE_P(Panda, ForwardDynamicsOracle,
+INSTANTIATE_TEST_SUITE_P(Panda,
+                         ForwardDynamicsOracle,
                          ::testing::Values(PandaVariant::arm_hand, PandaVariant::arm_only),
-                         [](const auto& info) { return std::string(conga::test::variant_key(info.param)); });
+                         [](const auto& info) {
+                           return std::string(conga::test::variant_key(info.param));
+                         });
 
 TEST(ForwardDynamics, InvertsInverseDynamics) {
   std::mt19937 rng(41);
@@ -99,9 +102,12 @@ TEST(ForwardDynamics, NonFiniteInputThrowsAClearError) {
   Data<double, 7> data(model);
   Vec7 bad = Vec7::Zero();
   bad[1] = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_THROW(forward_dynamics(model, data, bad, Vec7::Zero(), Vec7::Zero()), std::invalid_argument);
-  EXPECT_THROW(forward_dynamics(model, data, Vec7::Zero(), bad, Vec7::Zero()), std::invalid_argument);
-  EXPECT_THROW(forward_dynamics(model, data, Vec7::Zero(), Vec7::Zero(), bad), std::invalid_argument);
+  EXPECT_THROW(forward_dynamics(model, data, bad, Vec7::Zero(), Vec7::Zero()),
+               std::invalid_argument);
+  EXPECT_THROW(forward_dynamics(model, data, Vec7::Zero(), bad, Vec7::Zero()),
+               std::invalid_argument);
+  EXPECT_THROW(forward_dynamics(model, data, Vec7::Zero(), Vec7::Zero(), bad),
+               std::invalid_argument);
   EXPECT_THROW(aba(model, data, Vec7::Zero(), Vec7::Zero(), bad), std::invalid_argument);
 }
 
@@ -122,7 +128,8 @@ TEST(ForwardDynamics, JointMovingNoInertiaThrowsInsteadOfReturningGarbage) {
     aba(model, data, q, Vec7::Zero(), Vec7::Zero());
     FAIL() << "expected an exception";
   } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("joint 6 moves no inertia"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("joint 6 moves no inertia"), std::string::npos)
+        << e.what();
   }
 }
 
@@ -175,10 +182,10 @@ EnergyRun run_passive_panda(double dt, double duration) {
 TEST(ForwardDynamics, PassiveArmConservesEnergyUnderRk4At1kHzFor10s) {
   const EnergyRun run = run_passive_panda(1e-3, 10.0);
   ASSERT_TRUE(run.finite);
-  std::cout << "[ energy, RK4 1 kHz 10 s ] E0 = " << run.E0 << " J, max |E − E0| = "
-            << run.max_deviation << " J, E(10 s) − E0 = " << run.final_deviation
-            << " J, max kinetic " << run.max_kinetic << " J, final |q̇|∞ = " << run.final_speed
-            << " rad/s\n";
+  std::cout << "[ energy, RK4 1 kHz 10 s ] E0 = " << run.E0
+            << " J, max |E − E0| = " << run.max_deviation
+            << " J, E(10 s) − E0 = " << run.final_deviation << " J, max kinetic " << run.max_kinetic
+            << " J, final |q̇|∞ = " << run.final_speed << " rad/s\n";
   // The arm really moves: joint limits are not modelled, it swings and the light wrist spins up
   // to tens of rad/s, which is what makes this a demanding energy test.
   EXPECT_GT(run.max_kinetic, 10.0);

@@ -37,7 +37,8 @@ TEST(Friction, SigmoidIsZeroAtRestOpposesMotionAndSaturatesAtPhi1) {
   Vec7 v = Vec7::Zero();
   v[3] = 0.3;
   EXPECT_NEAR(friction_torque(f, v)[3],
-              phi1 / (1 + std::exp(-phi2 * (0.3 + phi3))) - phi1 / (1 + std::exp(-phi2 * phi3)), 1e-15);
+              phi1 / (1 + std::exp(-phi2 * (0.3 + phi3))) - phi1 / (1 + std::exp(-phi2 * phi3)),
+              1e-15);
 }
 
 TEST(Friction, LinearModelUsesSignWithSignOfZeroZero) {
@@ -82,8 +83,10 @@ TEST(Friction, RunTimeSizedCoefficientsAreChecked) {
 
 TEST(Friction, FloatCompiles) {
   const auto f = conga::dynamics::franka_panda_friction<float>();
-  const Eigen::Matrix<float, 7, 1> t = friction_torque(f, Eigen::Matrix<float, 7, 1>::Constant(0.3f));
-  const Vec7 td = friction_torque(conga::dynamics::franka_panda_friction<double>(), Vec7::Constant(0.3));
+  const Eigen::Matrix<float, 7, 1> t =
+      friction_torque(f, Eigen::Matrix<float, 7, 1>::Constant(0.3f));
+  const Vec7 td =
+      friction_torque(conga::dynamics::franka_panda_friction<double>(), Vec7::Constant(0.3));
   EXPECT_LT((t.cast<double>() - td).cwiseAbs().maxCoeff(), 1e-6);
 }
 

@@ -48,7 +48,8 @@ TEST(FromChain, TotalMovingMassMatchesTheOracle) {
     const auto model = conga::test::panda_dynamics_model<double>(variant);
     double m = 0;
     for (int i = 0; i < 7; ++i) m += model.body(i).inertia.mass;
-    EXPECT_NEAR(m, ref["variants"][conga::test::variant_key(variant)]["total_moving_mass"].as_number(),
+    EXPECT_NEAR(m,
+                ref["variants"][conga::test::variant_key(variant)]["total_moving_mass"].as_number(),
                 1e-12);
   }
 }
@@ -59,7 +60,8 @@ TEST(FromChain, BaseAndToolMotorsCarryOver) {
   chain.set_base(conga::motor_from_quaternion_translation(r, Eigen::Vector3d(0.1, -0.5, 1.0)));
   const auto model = conga::dynamics::model_from_chain(chain);
   EXPECT_LT((model.base_rotation() - r.toRotationMatrix()).cwiseAbs().maxCoeff(), 1e-15);
-  EXPECT_LT((model.base_translation() - Eigen::Vector3d(0.1, -0.5, 1.0)).cwiseAbs().maxCoeff(), 1e-15);
+  EXPECT_LT((model.base_translation() - Eigen::Vector3d(0.1, -0.5, 1.0)).cwiseAbs().maxCoeff(),
+            1e-15);
   // Independent FK of the dynamics model (Eigen transforms) = the chain's end-effector motor.
   std::mt19937 rng(51);
   for (int trial = 0; trial < 20; ++trial) {
@@ -87,8 +89,9 @@ TEST(FromChain, ExternalWrenchAgreesWithTheChainsGeometricJacobian) {
     for (int i = 0; i < 6; ++i) w[i] = std::uniform_real_distribution<double>(-20, 20)(rng);
     const Vec7 tau0 = rnea(model, data, q, v, a);
     for (auto frame : {WrenchFrame::world_aligned, WrenchFrame::body}) {
-      const auto J = chain.geometric_jacobian(
-          q, frame == WrenchFrame::body ? conga::JacobianFrame::body : conga::JacobianFrame::world_aligned);
+      const auto J = chain.geometric_jacobian(q, frame == WrenchFrame::body
+                                                     ? conga::JacobianFrame::body
+                                                     : conga::JacobianFrame::world_aligned);
       const ExternalWrench<double> ext{w, frame};
       const Vec7 tau = rnea(model, data, q, v, a, &ext);
       EXPECT_LT((tau - tau0 + J.transpose() * w).cwiseAbs().maxCoeff(), 1e-12);
@@ -144,8 +147,8 @@ TEST(FromChain, PrismaticJointsCarryOver) {
   link.mass = 2.0;
   link.com = Eigen::Vector3d(0.1, 0, 0);
   link.inertia = Eigen::Vector3d(0.01, 0.02, 0.03).asDiagonal();
-  def.joints.push_back(conga::Joint<double>::prismatic("slide", conga::identity_motor<double>(),
-                                                       Eigen::Vector3d::UnitX(), {}, link, "carriage"));
+  def.joints.push_back(conga::Joint<double>::prismatic(
+      "slide", conga::identity_motor<double>(), Eigen::Vector3d::UnitX(), {}, link, "carriage"));
   def.joints.push_back(conga::Joint<double>::revolute(
       "turn", conga::motor(conga::rotor(1.0, 0.0, 0.0, 0.3), 0.0, 0.2, 0.0),
       Eigen::Vector3d::UnitZ(), {}, link, "arm"));

@@ -46,8 +46,10 @@ TEST(JointTransform, RejectsWrongSizeAndNonFinite) {
   std::vector<Body<double>> bodies(2);
   const conga::dynamics::Model<double> model(bodies);
   conga::dynamics::Data<double> data(model);
-  EXPECT_THROW(update_joint_transforms(model, data, Eigen::VectorXd::Zero(3)), std::invalid_argument);
-  EXPECT_THROW(update_joint_transforms(model, data, Eigen::Vector2d(0, NAN)), std::invalid_argument);
+  EXPECT_THROW(update_joint_transforms(model, data, Eigen::VectorXd::Zero(3)),
+               std::invalid_argument);
+  EXPECT_THROW(update_joint_transforms(model, data, Eigen::Vector2d(0, NAN)),
+               std::invalid_argument);
   EXPECT_NO_THROW(update_joint_transforms(model, data, Eigen::Vector2d(0, 1)));
 }
 

@@ -38,7 +38,8 @@ struct Json {
   }
   Eigen::VectorXd as_vector() const {
     Eigen::VectorXd v(static_cast<Eigen::Index>(array.size()));
-    for (std::size_t i = 0; i < array.size(); ++i) v[static_cast<Eigen::Index>(i)] = array[i].as_number();
+    for (std::size_t i = 0; i < array.size(); ++i)
+      v[static_cast<Eigen::Index>(i)] = array[i].as_number();
     return v;
   }
   /// A list of rows.
@@ -180,7 +181,9 @@ class JsonParser {
 };
 }  // namespace detail
 
-inline Json parse_json(const std::string& text) { return detail::JsonParser(text).parse(); }
+inline Json parse_json(const std::string& text) {
+  return detail::JsonParser(text).parse();
+}
 
 inline Json load_json(const std::string& path) {
   std::ifstream in(path);

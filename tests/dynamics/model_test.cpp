@@ -36,7 +36,9 @@ TEST(Model, RejectsBadBodiesNamingTheBody) {
   {
     auto b = bodies;
     b[4].origin_rotation(0, 0) = 2.0;
-    EXPECT_NE(message_of([&] { Model<double, 7> m(b); }).find("body 4: joint origin rotation is not a rotation"),
+    EXPECT_NE(message_of([&] {
+                Model<double, 7> m(b);
+              }).find("body 4: joint origin rotation is not a rotation"),
               std::string::npos);
   }
   {
@@ -62,8 +64,10 @@ TEST(Model, RejectsBadBodiesNamingTheBody) {
 
 TEST(Model, SettersValidate) {
   auto model = conga::test::panda_dynamics_model<double>();
-  EXPECT_THROW(model.set_base(2 * Eigen::Matrix3d::Identity(), Eigen::Vector3d::Zero()), std::invalid_argument);
-  EXPECT_THROW(model.set_tool(Eigen::Matrix3d::Identity(), Eigen::Vector3d(NAN, 0, 0)), std::invalid_argument);
+  EXPECT_THROW(model.set_base(2 * Eigen::Matrix3d::Identity(), Eigen::Vector3d::Zero()),
+               std::invalid_argument);
+  EXPECT_THROW(model.set_tool(Eigen::Matrix3d::Identity(), Eigen::Vector3d(NAN, 0, 0)),
+               std::invalid_argument);
   EXPECT_THROW(model.set_gravity(Eigen::Vector3d(0, 0, INFINITY)), std::invalid_argument);
   EXPECT_THROW(model.set_inertia(7, {}), std::out_of_range);
   conga::dynamics::SpatialInertia<double> bad;
@@ -82,7 +86,8 @@ TEST(Model, AxisIsNormalisedAndCachesFollowRodrigues) {
 
 TEST(Model, GravityInBaseAxes) {
   auto model = conga::test::panda_dynamics_model<double>();
-  const Eigen::Matrix3d R = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  const Eigen::Matrix3d R =
+      Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX()).toRotationMatrix();
   model.set_base(R, Eigen::Vector3d(1, 2, 3));
   // Base x-axis rotated +90° about world x: world −z is base +y.
   EXPECT_LT((model.gravity_in_base() - Eigen::Vector3d(0, -9.81, 0)).norm(), 1e-14);

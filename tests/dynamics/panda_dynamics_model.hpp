@@ -31,9 +31,15 @@ dynamics::Matrix3<T> rotation_rpy(double roll, double pitch, double yaw) {
 }
 
 inline dynamics::SpatialInertia<double> urdf_inertia(double m,
-                                                     double cx, double cy, double cz,
-                                                     double ixx, double ixy, double ixz,
-                                                     double iyy, double iyz, double izz) {
+                                                     double cx,
+                                                     double cy,
+                                                     double cz,
+                                                     double ixx,
+                                                     double ixy,
+                                                     double ixz,
+                                                     double iyy,
+                                                     double iyz,
+                                                     double izz) {
   Eigen::Matrix3d I;
   I << ixx, ixy, ixz, ixy, iyy, iyz, ixz, iyz, izz;
   return dynamics::SpatialInertia<double>::from_com(m, Eigen::Vector3d(cx, cy, cz), I);
@@ -55,22 +61,23 @@ inline dynamics::SpatialInertia<double> panda_hand_in_link7() {
 }
 
 template <class T>
-dynamics::Model<T, 7> panda_dynamics_model_from_sheet(PandaVariant variant = PandaVariant::arm_hand) {
+dynamics::Model<T, 7> panda_dynamics_model_from_sheet(
+    PandaVariant variant = PandaVariant::arm_hand) {
   using dynamics::Body;
   const double h = M_PI / 2;
   struct Origin {
     double x, y, z, roll;
   };
   // §1.2: every Panda joint origin has rpy = (roll, 0, 0) and axis z.
-  const Origin origins[7] = {{0, 0, 0.333, 0},     {0, 0, 0, -h},       {0, -0.316, 0, h},
-                             {0.0825, 0, 0, h},    {-0.0825, 0.384, 0, -h}, {0, 0, 0, h},
+  const Origin origins[7] = {{0, 0, 0.333, 0},  {0, 0, 0, -h},           {0, -0.316, 0, h},
+                             {0.0825, 0, 0, h}, {-0.0825, 0.384, 0, -h}, {0, 0, 0, h},
                              {0.088, 0, 0, h}};
   // §4.1 set A (Gaz et al. 2019 p̂): m, c, Ixx Ixy Ixz Iyy Iyz Izz about the CoM.
   const dynamics::SpatialInertia<double> links[7] = {
-      urdf_inertia(4.970684, 3.875e-03, 2.081e-03, -4.762e-02, 7.0337e-01, -1.3900e-04,
-                   6.7720e-03, 7.0661e-01, 1.9169e-02, 9.1170e-03),
-      urdf_inertia(0.646926, -3.141e-03, -2.872e-02, 3.495e-03, 7.9620e-03, -3.9250e-03,
-                   1.0254e-02, 2.8110e-02, 7.0400e-04, 2.5995e-02),
+      urdf_inertia(4.970684, 3.875e-03, 2.081e-03, -4.762e-02, 7.0337e-01, -1.3900e-04, 6.7720e-03,
+                   7.0661e-01, 1.9169e-02, 9.1170e-03),
+      urdf_inertia(0.646926, -3.141e-03, -2.872e-02, 3.495e-03, 7.9620e-03, -3.9250e-03, 1.0254e-02,
+                   2.8110e-02, 7.0400e-04, 2.5995e-02),
       urdf_inertia(3.228604, 2.7518e-02, 3.9252e-02, -6.6502e-02, 3.7242e-02, -4.7610e-03,
                    -1.1396e-02, 3.6155e-02, -1.2805e-02, 1.0830e-02),
       urdf_inertia(3.587895, -5.317e-02, 1.04419e-01, 2.7454e-02, 2.5853e-02, 7.7960e-03,

@@ -10,7 +10,8 @@
 namespace conga::test {
 
 inline const Json& pinocchio_reference() {
-  static const Json j = load_json(std::string(CONGA_TEST_DATA_DIR) + "/panda_pinocchio_reference.json");
+  static const Json j =
+      load_json(std::string(CONGA_TEST_DATA_DIR) + "/panda_pinocchio_reference.json");
   return j;
 }
 

@@ -57,9 +57,12 @@ TEST_P(RneaOracle, GravityNonlinearEffectsAndRneaMatchPinocchio) {
             << " ] worst |Δ| = " << worst << " N·m\n";
 }
 
-INSTANTIATE_TEST_SUITE_P(Panda, RneaOracle,
+INSTANTIATE_TEST_SUITE_P(Panda,
+                         RneaOracle,
                          ::testing::Values(PandaVariant::arm_hand, PandaVariant::arm_only),
-                         [](const auto& info) { return std::string(conga::test::variant_key(info.param)); });
+                         [](const auto& info) {
+                           return std::string(conga::test::variant_key(info.param));
+                         });
 
 // Rotating the base and gravity by the same rotation is a rigid motion of the whole experiment:
 // nothing the joints feel may change.
@@ -220,8 +223,11 @@ TEST(Rnea, RunTimeSizedModelGivesTheSameTorquesAndChecksSizes) {
     const Vec7 v = conga::test::random_vector(rng, 2.0);
     const Vec7 a = conga::test::random_vector(rng, 5.0);
     const Eigen::VectorXd qx = q, vx = v, ax = a;
-    EXPECT_LT((rnea(fixed, df, q, v, a) - rnea(dynamic, dd, qx, vx, ax)).cwiseAbs().maxCoeff(), 1e-14);
-    EXPECT_LT((gravity_torque(fixed, df, q) - gravity_torque(dynamic, dd, qx)).cwiseAbs().maxCoeff(), 1e-14);
+    EXPECT_LT((rnea(fixed, df, q, v, a) - rnea(dynamic, dd, qx, vx, ax)).cwiseAbs().maxCoeff(),
+              1e-14);
+    EXPECT_LT(
+        (gravity_torque(fixed, df, q) - gravity_torque(dynamic, dd, qx)).cwiseAbs().maxCoeff(),
+        1e-14);
   }
   const Eigen::VectorXd short_q = Eigen::VectorXd::Zero(6);
   const Eigen::VectorXd ok = Eigen::VectorXd::Zero(7);
@@ -249,7 +255,8 @@ TEST(Rnea, NonFiniteInputThrowsNamingTheEntry) {
             "conga::dynamics: qd[3] is not finite");
   EXPECT_EQ(message([&] { rnea(model, data, Vec7::Zero(), Vec7::Zero(), bad); }),
             "conga::dynamics: qdd[3] is not finite");
-  EXPECT_EQ(message([&] { gravity_torque(model, data, bad); }), "conga::dynamics: q[3] is not finite");
+  EXPECT_EQ(message([&] { gravity_torque(model, data, bad); }),
+            "conga::dynamics: q[3] is not finite");
   ExternalWrench<double> ext;
   ext.wrench[5] = INFINITY;
   EXPECT_EQ(message([&] { rnea(model, data, Vec7::Zero(), Vec7::Zero(), Vec7::Zero(), &ext); }),

@@ -36,8 +36,8 @@ TEST(SinCos, WithinTwoUlpsOverTheJointRange) {
     worst_s = std::max(worst_s, ulps(s, std::sin(static_cast<long double>(x))));
     worst_c = std::max(worst_c, ulps(c, std::cos(static_cast<long double>(x))));
   }
-  std::cout << "[ sin_cos ] worst error over 2e5 points in [−4π, 4π]: sin " << worst_s << " ulp, cos "
-            << worst_c << " ulp\n";
+  std::cout << "[ sin_cos ] worst error over 2e5 points in [−4π, 4π]: sin " << worst_s
+            << " ulp, cos " << worst_c << " ulp\n";
   EXPECT_LE(worst_s, 2.0);
   EXPECT_LE(worst_c, 2.0);
 }

@@ -1,5 +1,6 @@
 // SpatialInertia: the 10-number rigid-body inertia and its operations, checked against a cloud of
-// point masses (an independent definition: momentum = Σ m_k ṙ_k, angular momentum = Σ r_k × m_k ṙ_k).
+// point masses (an independent definition: momentum = Σ m_k ṙ_k, angular momentum = Σ r_k × m_k
+// ṙ_k).
 #include "conga/dynamics/spatial_inertia.hpp"
 
 #include <gtest/gtest.h>
@@ -26,7 +27,9 @@ struct PointMass {
 std::vector<PointMass> random_cloud(std::mt19937& rng, int n = 12) {
   std::uniform_real_distribution<double> u(-0.5, 0.5), um(0.1, 2.0);
   std::vector<PointMass> cloud;
-  for (int i = 0; i < n; ++i) cloud.push_back({um(rng), Eigen::Vector3d(u(rng), u(rng), u(rng)) + Eigen::Vector3d(0.3, -0.1, 0.2)});
+  for (int i = 0; i < n; ++i)
+    cloud.push_back(
+        {um(rng), Eigen::Vector3d(u(rng), u(rng), u(rng)) + Eigen::Vector3d(0.3, -0.1, 0.2)});
   return cloud;
 }
 
@@ -120,18 +123,22 @@ TEST(SpatialInertia, InvalidDataThrowsNamingTheProblem) {
   };
   const Eigen::Vector3d c(0, 0, 0.1);
   const Eigen::Matrix3d I = Eigen::Vector3d(0.1, 0.2, 0.25).asDiagonal();
-  EXPECT_NE(message([&] { SpatialInertia<double>::from_com(-1.0, c, I); }).find("mass"), std::string::npos);
-  EXPECT_NE(message([&] { SpatialInertia<double>::from_com(NAN, c, I); }).find("mass"), std::string::npos);
+  EXPECT_NE(message([&] { SpatialInertia<double>::from_com(-1.0, c, I); }).find("mass"),
+            std::string::npos);
+  EXPECT_NE(message([&] { SpatialInertia<double>::from_com(NAN, c, I); }).find("mass"),
+            std::string::npos);
   Eigen::Matrix3d asym = I;
   asym(0, 1) = 0.05;
   EXPECT_NE(message([&] { SpatialInertia<double>::from_com(1.0, c, asym); }).find("not symmetric"),
             std::string::npos);
-  EXPECT_NE(message([&] { SpatialInertia<double>::from_com(1.0, Eigen::Vector3d(INFINITY, 0, 0), I); })
-                .find("not finite"),
+  EXPECT_NE(message([&] {
+              SpatialInertia<double>::from_com(1.0, Eigen::Vector3d(INFINITY, 0, 0), I);
+            }).find("not finite"),
             std::string::npos);
   SpatialInertia<double> ghost;
   ghost.first_moment = Eigen::Vector3d(1, 0, 0);
-  EXPECT_NE(message([&] { ghost.validate("ghost"); }).find("ghost: a massless body"), std::string::npos);
+  EXPECT_NE(message([&] { ghost.validate("ghost"); }).find("ghost: a massless body"),
+            std::string::npos);
   // A massless body has no centre of mass: a documented zero, not a NaN.
   EXPECT_EQ(SpatialInertia<double>{}.com(), Eigen::Vector3d::Zero());
 }
@@ -145,7 +152,8 @@ TEST(SpatialInertia, PhysicalConsistencyDetectsTriangleInequalityViolations) {
   std::mt19937 rng(5);
   const Eigen::Matrix3d R = conga::test::random_rotation(rng);
   const Eigen::Matrix3d rotated = R * Eigen::Vector3d(1, 1, 3).asDiagonal() * R.transpose();
-  EXPECT_FALSE(SpatialInertia<double>::from_com(1.0, Eigen::Vector3d::Zero(), rotated).is_physically_consistent());
+  EXPECT_FALSE(SpatialInertia<double>::from_com(1.0, Eigen::Vector3d::Zero(), rotated)
+                   .is_physically_consistent());
   // On the boundary (a thin rod: 1 + 1 = 2) is still physical.
   EXPECT_TRUE(SpatialInertia<double>::from_com(1.0, Eigen::Vector3d::Zero(),
                                                Eigen::Vector3d(1, 1, 2).asDiagonal())

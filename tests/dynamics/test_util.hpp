@@ -13,7 +13,8 @@ using Mat7 = Eigen::Matrix<double, 7, 7>;
 
 /// Uniform within the Panda's joint limits (franka_panda.md §3.1).
 inline Vec7 random_panda_q(std::mt19937& rng) {
-  const Vec7 lo = (Vec7() << -2.8973, -1.7628, -2.8973, -3.0718, -2.8973, -0.0175, -2.8973).finished();
+  const Vec7 lo =
+      (Vec7() << -2.8973, -1.7628, -2.8973, -3.0718, -2.8973, -0.0175, -2.8973).finished();
   const Vec7 hi = (Vec7() << 2.8973, 1.7628, 2.8973, -0.0698, 2.8973, 3.7525, 2.8973).finished();
   std::uniform_real_distribution<double> u(0.0, 1.0);
   Vec7 q;

@@ -46,8 +46,10 @@ TEST(TwistBivector, PowerIsMinusTheScalarProduct) {
   std::mt19937 rng(82);
   for (int trial = 0; trial < 50; ++trial) {
     const V6 twist = random6(rng), wrench = random6(rng);
-    const double expected = twist.head<3>().dot(wrench.head<3>()) + twist.tail<3>().dot(wrench.tail<3>());
-    EXPECT_NEAR(conga::dynamics::power(twist_to_bivector(twist), wrench_to_bivector(wrench)), expected, 1e-13);
+    const double expected =
+        twist.head<3>().dot(wrench.head<3>()) + twist.tail<3>().dot(wrench.tail<3>());
+    EXPECT_NEAR(conga::dynamics::power(twist_to_bivector(twist), wrench_to_bivector(wrench)),
+                expected, 1e-13);
   }
 }
 
@@ -58,17 +60,20 @@ TEST(TwistBivector, MotorsActByTheAdjointLaws) {
     Eigen::Vector3d t;
     const auto M = random_motor(rng, R, t);
     const V6 twist = random6(rng), wrench = random6(rng);
-    const V6 moved_twist = bivector_to_twist(conga::dynamics::transform_twist(M, twist_to_bivector(twist)));
+    const V6 moved_twist =
+        bivector_to_twist(conga::dynamics::transform_twist(M, twist_to_bivector(twist)));
     const Eigen::Vector3d w = R * twist.tail<3>();
     EXPECT_LT((moved_twist.tail<3>() - w).norm(), 1e-12);
     EXPECT_LT((moved_twist.head<3>() - (R * twist.head<3>() + t.cross(w))).norm(), 1e-12);
-    const V6 moved_wrench = bivector_to_wrench(conga::dynamics::transform_wrench(M, wrench_to_bivector(wrench)));
+    const V6 moved_wrench =
+        bivector_to_wrench(conga::dynamics::transform_wrench(M, wrench_to_bivector(wrench)));
     const Eigen::Vector3d f = R * wrench.head<3>();
     EXPECT_LT((moved_wrench.head<3>() - f).norm(), 1e-12);
     EXPECT_LT((moved_wrench.tail<3>() - (R * wrench.tail<3>() + t.cross(f))).norm(), 1e-12);
     // Power is frame independent.
-    EXPECT_NEAR(conga::dynamics::power(twist_to_bivector(moved_twist), wrench_to_bivector(moved_wrench)),
-                conga::dynamics::power(twist_to_bivector(twist), wrench_to_bivector(wrench)), 1e-12);
+    EXPECT_NEAR(
+        conga::dynamics::power(twist_to_bivector(moved_twist), wrench_to_bivector(moved_wrench)),
+        conga::dynamics::power(twist_to_bivector(twist), wrench_to_bivector(wrench)), 1e-12);
   }
 }
 

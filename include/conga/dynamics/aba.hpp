@@ -160,7 +160,8 @@ inline const JointVector<T, N>& aba(const Model<T, N>& model,
     A.template head<3>() = E.transpose() * dw_parent;
     A.template tail<3>() = E.transpose() * (dv_parent + cross(dw_parent, p));
     A += data.bias_acceleration[k];
-    const T qdd = data.inverse_joint_inertia[i] * (data.joint_bias[i] - data.joint_force_column[k].dot(A));
+    const T qdd =
+        data.inverse_joint_inertia[i] * (data.joint_bias[i] - data.joint_force_column[k].dot(A));
     data.ddq[i] = qdd;
     if (body.type == JointType::revolute)
       A.template head<3>() += qdd * body.axis;

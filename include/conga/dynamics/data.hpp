@@ -21,16 +21,17 @@ struct Data {
   PerBody<Vector3<T>, N> angular_velocity{};      ///< ω_i [rad/s]
   PerBody<Vector3<T>, N> linear_velocity{};       ///< velocity of body i's origin [m/s]
   PerBody<Vector3<T>, N> angular_acceleration{};  ///< [rad/s²]
-  PerBody<Vector3<T>, N> linear_acceleration{};   ///< spatial (not classical) linear part, with −g
-  PerBody<Vector3<T>, N> moment{};                ///< joint-transmitted moment about origin [N·m]
-  PerBody<Vector3<T>, N> force{};                 ///< joint-transmitted force [N]
+  PerBody<Vector3<T>, N> linear_acceleration{};  ///< spatial (not classical) linear part, with −g
+  PerBody<Vector3<T>, N> moment{};               ///< joint-transmitted moment about origin [N·m]
+  PerBody<Vector3<T>, N> force{};                ///< joint-transmitted force [N]
 
   // --- composite rigid body algorithm (base frame) -------------------------------------------
   PerBody<Matrix3<T>, N> base_rotation{};     ///< base_R_i
   PerBody<Vector3<T>, N> base_translation{};  ///< origin of body i in the base frame
   PerBody<SpatialInertia<T>, N> composite{};  ///< inertia of bodies i..n−1 about the base origin
-  PerBody<Vector3<T>, N> base_axis_angular{};  ///< angular part of joint i's motion axis, base frame
-  PerBody<Vector3<T>, N> base_axis_linear{};   ///< linear part at the base origin, base frame
+  PerBody<Vector3<T>, N>
+      base_axis_angular{};                    ///< angular part of joint i's motion axis, base frame
+  PerBody<Vector3<T>, N> base_axis_linear{};  ///< linear part at the base origin, base frame
 
   // --- articulated body algorithm (body frames, angular-first 6×6) ---------------------------
   PerBody<Matrix6<T>, N> articulated_inertia{};
@@ -42,9 +43,9 @@ struct Data {
   JointVector<T, N> joint_bias;                 ///< u_i = τ_i − Sᵀ pA
 
   // --- outputs ----------------------------------------------------------------------------------
-  JointVector<T, N> tau;              ///< last rnea / gravity / nonlinear-effects result [N·m, N]
-  JointMatrix<T, N> mass_matrix;      ///< last mass_matrix result, full symmetric
-  JointVector<T, N> ddq;              ///< last forward-dynamics result [rad/s², m/s²]
+  JointVector<T, N> tau;          ///< last rnea / gravity / nonlinear-effects result [N·m, N]
+  JointMatrix<T, N> mass_matrix;  ///< last mass_matrix result, full symmetric
+  JointVector<T, N> ddq;          ///< last forward-dynamics result [rad/s², m/s²]
   /// Cholesky factor L of mass_matrix (lower triangle; M = L Lᵀ) and 1 / diag(L), left by
   /// forward_dynamics_crba for further solves at the same q (cholesky.hpp).
   JointMatrix<T, N> mass_matrix_factor;
@@ -62,8 +63,8 @@ struct Data {
       const auto n = static_cast<std::size_t>(model.dof());
       for (auto* v : {&rotation, &base_rotation}) v->resize(n);
       for (auto* v : {&translation, &angular_velocity, &linear_velocity, &angular_acceleration,
-                      &linear_acceleration, &moment, &force, &base_translation,
-                      &base_axis_angular, &base_axis_linear})
+                      &linear_acceleration, &moment, &force, &base_translation, &base_axis_angular,
+                      &base_axis_linear})
         v->resize(n);
       composite.resize(n);
       articulated_inertia.resize(n);

@@ -28,8 +28,12 @@ inline T kinetic_energy(const Model<T, N>& model,
     Matrix3<T>& E = data.rotation[k];
     Vector3<T>& p = data.translation[k];
     detail::joint_transform(model, i, q[i], E, p);
-    const Vector3<T> w_body = E.transpose() * w + (body.type == JointType::revolute ? Vector3<T>(qd[i] * body.axis) : Vector3<T>::Zero());
-    const Vector3<T> v_body = E.transpose() * (v + cross(w, p)) + (body.type == JointType::prismatic ? Vector3<T>(qd[i] * body.axis) : Vector3<T>::Zero());
+    const Vector3<T> w_body =
+        E.transpose() * w +
+        (body.type == JointType::revolute ? Vector3<T>(qd[i] * body.axis) : Vector3<T>::Zero());
+    const Vector3<T> v_body =
+        E.transpose() * (v + cross(w, p)) +
+        (body.type == JointType::prismatic ? Vector3<T>(qd[i] * body.axis) : Vector3<T>::Zero());
     w = w_body;
     v = v_body;
     data.angular_velocity[k] = w;

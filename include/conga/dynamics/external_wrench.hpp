@@ -50,7 +50,8 @@ inline void external_wrench_on_last_body(const Model<T, N>& model,
   if (ext.frame == WrenchFrame::world_aligned) {
     // world_R_tool = world_R_base · Π parent_R_i · last_R_tool; bring both parts to tool axes.
     Matrix3<T> world_R_tool = model.base_rotation();
-    for (int i = 0; i < model.dof(); ++i) world_R_tool = world_R_tool * data.rotation[static_cast<std::size_t>(i)];
+    for (int i = 0; i < model.dof(); ++i)
+      world_R_tool = world_R_tool * data.rotation[static_cast<std::size_t>(i)];
     world_R_tool = world_R_tool * model.tool_rotation();
     f_tool = world_R_tool.transpose() * f_tool;
     n_tool = world_R_tool.transpose() * n_tool;

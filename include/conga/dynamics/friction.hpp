@@ -69,8 +69,8 @@ inline void add_friction_torque(const JointFriction<T, N>& friction,
       need(friction.offset, "offset");
       for (Eigen::Index j = 0; j < n; ++j) {
         const T sign = qd[j] > T(0) ? T(1) : (qd[j] < T(0) ? T(-1) : T(0));
-        out[j] += scale * (friction.viscous[j] * qd[j] + friction.coulomb[j] * sign +
-                           friction.offset[j]);
+        out[j] +=
+            scale * (friction.viscous[j] * qd[j] + friction.coulomb[j] * sign + friction.offset[j]);
       }
       return;
   }

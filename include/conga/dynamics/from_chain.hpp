@@ -35,8 +35,8 @@ template <class T, int N>
   if constexpr (N == Eigen::Dynamic) bodies.resize(static_cast<std::size_t>(chain.dof()));
   for (int i = 0; i < chain.dof(); ++i) {
     const Joint<T>& joint = chain.joint(i);
-    const std::string what = "dynamics::model_from_chain: chain '" + chain.name() + "', joint '" +
-                             joint.name + "'";
+    const std::string what =
+        "dynamics::model_from_chain: chain '" + chain.name() + "', joint '" + joint.name + "'";
     Body<T>& b = bodies[static_cast<std::size_t>(i)];
     switch (joint.type) {
       case conga::JointType::revolute:

@@ -16,11 +16,8 @@ namespace detail {
 /// Revolute: R = R0 + sin(qi)·A + (1 − cos(qi))·B (Rodrigues multiplied through by R0, see
 /// Model::JointCache), p = p0. Prismatic: R = R0, p = p0 + qi·R0·axis.
 template <class T, int N>
-[[gnu::always_inline]] inline void joint_transform(const Model<T, N>& model,
-                            int i,
-                            const T& qi,
-                            Matrix3<T>& rotation,
-                            Vector3<T>& translation) {
+[[gnu::always_inline]] inline void joint_transform(
+    const Model<T, N>& model, int i, const T& qi, Matrix3<T>& rotation, Vector3<T>& translation) {
   const Body<T>& b = model.bodies()[static_cast<std::size_t>(i)];
   const auto& c = model.joint_cache(i);
   if (b.type == JointType::revolute) {

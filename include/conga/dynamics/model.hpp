@@ -27,10 +27,10 @@ enum class JointType : std::uint8_t { revolute, prismatic };
 template <class T>
 struct Body {
   JointType type = JointType::revolute;
-  Vector3<T> axis = Vector3<T>::UnitZ();                     ///< unit, in this body's frame
-  Matrix3<T> origin_rotation = Matrix3<T>::Identity();       ///< R0: parent axes ← body axes at q=0
-  Vector3<T> origin_translation = Vector3<T>::Zero();        ///< p0: body origin in parent [m]
-  SpatialInertia<T> inertia;                                 ///< about the body origin, body axes
+  Vector3<T> axis = Vector3<T>::UnitZ();                ///< unit, in this body's frame
+  Matrix3<T> origin_rotation = Matrix3<T>::Identity();  ///< R0: parent axes ← body axes at q=0
+  Vector3<T> origin_translation = Vector3<T>::Zero();   ///< p0: body origin in parent [m]
+  SpatialInertia<T> inertia;                            ///< about the body origin, body axes
 
   template <class U>
   Body<U> cast() const {
@@ -68,7 +68,8 @@ class Model {
   };
 
   explicit Model(Bodies bodies) : bodies_(std::move(bodies)) {
-    if (bodies_.empty()) throw std::invalid_argument("dynamics::Model: a chain needs at least one body");
+    if (bodies_.empty())
+      throw std::invalid_argument("dynamics::Model: a chain needs at least one body");
     if constexpr (N == Eigen::Dynamic) cache_.resize(bodies_.size());
     for (std::size_t i = 0; i < bodies_.size(); ++i) prepare_body(i);
   }
@@ -131,7 +132,9 @@ class Model {
   }
 
  private:
-  static std::string body_name(std::size_t i) { return "dynamics::Model: body " + std::to_string(i); }
+  static std::string body_name(std::size_t i) {
+    return "dynamics::Model: body " + std::to_string(i);
+  }
 
   void check_index(int i, const char* what) const {
     if (i < 0 || i >= dof())

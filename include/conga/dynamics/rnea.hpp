@@ -135,7 +135,8 @@ inline const JointVector<T, N>& rnea_sweep(const Model<T, N>& model,
     if (i > 0) {
       const Vector3<T> f = rotate(data.rotation[k], data.force[k]);
       data.force[k - 1] += f;
-      data.moment[k - 1] += rotate(data.rotation[k], data.moment[k]) + cross(data.translation[k], f);
+      data.moment[k - 1] +=
+          rotate(data.rotation[k], data.moment[k]) + cross(data.translation[k], f);
     }
   }
   return data.tau;

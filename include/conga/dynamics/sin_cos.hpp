@@ -5,9 +5,9 @@
 /// library's sincos that is about half of the joint transforms' cost. For double we evaluate both
 /// at once: Cody–Waite reduction by π/2 (three-part constant, exact products for |x| < 2²⁰·π/2)
 /// with the reduced argument carried as r + r_tail, and Taylor polynomials on |r| ≤ π/4 (degree
-/// 17 for sin, 18 for cos: truncation < 1e-19, far below one ulp), combined by quadrant. Accuracy: within 2 ulp of the correctly rounded values
-/// (sin_cos_test). Arguments beyond 1e5 rad, and all other scalar types (float, ceres::Jet), use
-/// std::sin / std::cos.
+/// 17 for sin, 18 for cos: truncation < 1e-19, far below one ulp), combined by quadrant. Accuracy:
+/// within 2 ulp of the correctly rounded values (sin_cos_test). Arguments beyond 1e5 rad, and all
+/// other scalar types (float, ceres::Jet), use std::sin / std::cos.
 #include <cmath>
 
 namespace conga::dynamics::detail {
@@ -40,28 +40,27 @@ inline void sin_cos(const double& x, double& s, double& c) {
   const double kp2 = k * p2;
   const double r = t - kp2;
   const double r_tail = ((t - r) - kp2) - k * p3;
+  // sin r = r (1 + z·S(z)), cos r = 1 + z·C(z), z = r², with the Taylor coefficients
+  // S = (−1/3!, 1/5!, …, 1/17!) and C = (−1/2!, 1/4!, …, −1/18!), evaluated by Horner's rule.
+  constexpr double sin_taylor[8] = {
+      -1.0 / 6,        1.0 / 120,        -1.0 / 5040,          1.0 / 362880,
+      -1.0 / 39916800, 1.0 / 6227020800, -1.0 / 1307674368000, 1.0 / 355687428096000};
+  constexpr double cos_taylor[9] = {-1.0 / 2,
+                                    1.0 / 24,
+                                    -1.0 / 720,
+                                    1.0 / 40320,
+                                    -1.0 / 3628800,
+                                    1.0 / 479001600,
+                                    -1.0 / 87178291200,
+                                    1.0 / 20922789888000,
+                                    -1.0 / 6402373705728000};
   const double z = r * r;
-  // sin r = r (1 − z/3! + z²/5! − …), cos r = 1 − z/2! + z²/4! − …, Horner in z.
-  const double sr =
-      r + r * z *
-              (-1.0 / 6 +
-               z * (1.0 / 120 +
-                    z * (-1.0 / 5040 +
-                         z * (1.0 / 362880 +
-                              z * (-1.0 / 39916800 +
-                                   z * (1.0 / 6227020800 +
-                                        z * (-1.0 / 1307674368000 + z * (1.0 / 355687428096000))))))));
-  const double cr =
-      1.0 +
-      z * (-0.5 +
-           z * (1.0 / 24 +
-                z * (-1.0 / 720 +
-                     z * (1.0 / 40320 +
-                          z * (-1.0 / 3628800 +
-                               z * (1.0 / 479001600 +
-                                    z * (-1.0 / 87178291200 +
-                                         z * (1.0 / 20922789888000 +
-                                              z * (-1.0 / 6402373705728000)))))))));
+  double ps = sin_taylor[7];
+  for (int i = 6; i >= 0; --i) ps = sin_taylor[i] + z * ps;
+  double pc = cos_taylor[8];
+  for (int i = 7; i >= 0; --i) pc = cos_taylor[i] + z * pc;
+  const double sr = r + r * z * ps;
+  const double cr = 1.0 + z * pc;
   // sin(r + δ) ≈ sin r + δ cos r, cos(r + δ) ≈ cos r − δ sin r for |δ| ≲ 1e-16.
   const double sin_r = sr + r_tail * cr;
   const double cos_r = cr - r_tail * sr;

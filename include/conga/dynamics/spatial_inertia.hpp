@@ -20,9 +20,9 @@ namespace conga::dynamics {
 /// mass has zero first moment. Units: kg, kg·m, kg·m².
 template <class T>
 struct SpatialInertia {
-  T mass = T(0);                                      ///< m [kg]
-  Vector3<T> first_moment = Vector3<T>::Zero();       ///< h = m·c, c the centre of mass in F [kg·m]
-  Matrix3<T> rotational = Matrix3<T>::Zero();         ///< Ī about F's origin, F's axes [kg·m²]
+  T mass = T(0);                                 ///< m [kg]
+  Vector3<T> first_moment = Vector3<T>::Zero();  ///< h = m·c, c the centre of mass in F [kg·m]
+  Matrix3<T> rotational = Matrix3<T>::Zero();    ///< Ī about F's origin, F's axes [kg·m²]
 
   /// From URDF-style data: mass, centre of mass `com` in F, inertia tensor about the centre of
   /// mass with axes parallel to F. Ī = I_c + m([c]×)ᵀ[c]× (parallel-axis theorem).

@@ -84,14 +84,16 @@ template <class T>
 
 /// Wrench seen from the frame in which M is expressed: M W M̃ with the e_i∞ part dropped.
 template <class T>
-[[nodiscard]] WrenchBivector<T> transform_wrench(const Motor<T>& M, const WrenchBivector<T>& wrench) {
+[[nodiscard]] WrenchBivector<T> transform_wrench(const Motor<T>& M,
+                                                 const WrenchBivector<T>& wrench) {
   return project<masks::wrench>(M * wrench * reverse(M));
 }
 
 /// The spatial twist of a motion M(t) from its rate Ṁ: Ξ = −2 Ṁ M̃ (a pure bivector for a unit
 /// motor path). `motor_rate` holds Ṁ in motor coefficient order.
 template <class T>
-[[nodiscard]] MotorBivector<T> spatial_twist_bivector(const Motor<T>& motor, const Motor<T>& motor_rate) {
+[[nodiscard]] MotorBivector<T> spatial_twist_bivector(const Motor<T>& motor,
+                                                      const Motor<T>& motor_rate) {
   const Motor<T> P = motor_rate * reverse(motor);
   MotorBivector<T> B;
   for (int k = 0; k < 6; ++k) B[k] = T(-2) * P[1 + k];

@@ -30,7 +30,8 @@ using JointMatrix = Eigen::Matrix<T, N, N>;
 
 /// Per-body storage: a `std::array` for a compile-time joint count, a `std::vector` otherwise.
 template <class X, int N>
-using PerBody = std::conditional_t<N == Eigen::Dynamic, std::vector<X>, std::array<X, (N > 0 ? N : 0)>>;
+using PerBody =
+    std::conditional_t<N == Eigen::Dynamic, std::vector<X>, std::array<X, (N > 0 ? N : 0)>>;
 
 namespace detail {
 /// a × b written out: Eigen's cross() is fine for double but this keeps Jet code lean.
