@@ -68,10 +68,10 @@ struct ReachPlaneExperiment {
 
 /// Solver settings of Fig. 2. Marquardt's scaling D = diag(JᵀJ) hardly damps joints that barely
 /// move the end effectors, so nearly undamped steps swing them far: Ceres (which has only this
-/// scaling) moves a joint by 2.0 rad for a plane 0.15 m away. An absolute floor of 0.1 on D (the
-/// diagonal of a joint with a ≈ 0.3 m lever) keeps the motion natural (≤ 0.45 rad per joint)
-/// with both back-ends; our solver's relative floor (Options::min_relative_diagonal) already
-/// does most of that on its own. The result still reaches the plane to rounding error.
+/// scaling) moves a joint by 2.0 rad for a plane 0.15-0.24 m away. An absolute floor of 0.1 on
+/// D (the diagonal of a joint with a ≈ 0.3 m lever) keeps the motion natural (≤ 0.45 rad per
+/// joint) with both back-ends; our solver's relative floor (Options::min_relative_diagonal)
+/// already does most of that on its own. The result still reaches the plane to rounding error.
 inline optim::Options reach_plane_options() {
   optim::Options options;
   options.min_diagonal = 0.1;
