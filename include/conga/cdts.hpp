@@ -13,6 +13,7 @@
 #include "conga/cdts/cooperative_task_space.hpp"
 #include "conga/cdts/distance_residual.hpp"
 #include "conga/cdts/dual_arm.hpp"
+#include "conga/cdts/half_motor.hpp"
 #include "conga/cdts/jacobian_products.hpp"
 #include "conga/cdts/line_alignment_residual.hpp"
 #include "conga/cdts/motor_target_residual.hpp"
