@@ -285,8 +285,14 @@ class Solver {
   /// Structured BFGS update of S after an accepted step (trial_ holds the previous point):
   /// B = JᵀJ_new + S must map s = q_new − q_old to JᵀJ_new s + (A_new − A_old)ᵀŷ, the change of
   /// the constraint forces ŷ = y + ρc_new. Powell's damping keeps B positive definite.
+  /// Σ ŷᵢ∇²cᵢ is linear in ŷ, so when ‖ŷ‖ shrinks S is first scaled down with it: BFGS alone
+  /// would keep the curvature of early, large forces, and on a problem whose multipliers end
+  /// at zero (reach_circle) that stale curvature stalls the steps along the constraint surface.
   void update_curvature() {
     force_ = y_ + rho_ * current_.c;
+    const double force_norm = force_.norm();
+    if (force_norm < previous_force_norm_) S_ *= force_norm / previous_force_norm_;
+    previous_force_norm_ = force_norm;
     secant_.noalias() = current_.A.transpose() * force_;
     secant_.noalias() -= trial_.A.transpose() * force_;
     step_ = current_.q - trial_.q;
@@ -323,6 +329,7 @@ class Solver {
   Eigen::Matrix<bool, N, 1> held_;
   Eigen::VectorXd y_, force_, multipliers_;
   double rho_ = 0.0;
+  double previous_force_norm_ = 0.0;  // ‖ŷ‖ at the last curvature update
   double lambda_ = 0.0;
 };
 
@@ -363,6 +370,7 @@ void Solver<N>::solve(const Problem<N>& problem, VectorType& q, Summary& summary
   q = current_.q;
   y_.setZero();
   S_.setZero();
+  previous_force_norm_ = 0.0;
   lambda_ = o.initial_damping;
   double damping_growth = o.damping_increase_factor;
   int invalid_steps = 0;              // consecutive trial points that failed to evaluate
