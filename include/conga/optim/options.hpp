@@ -58,7 +58,8 @@ struct Options {
   double feasibility_decrease = 0.25;
   /// Infeasibility test: when φ is minimised for the current (y, ρ) but ‖c‖∞ did not shrink by
   /// feasibility_decrease, ρ is raised; if the previous raise already failed to reduce ‖c‖∞ by
-  /// this fraction (or ρ is at max_penalty) the constraints are judged infeasible.
+  /// this fraction (or ρ is at max_penalty) and no first-order direction reduces ‖c‖ any more,
+  /// the constraints are judged infeasible.
   double infeasibility_tolerance = 1e-2;
 
   /// True when every field is in its meaningful range (the solver returns bad_input if not).

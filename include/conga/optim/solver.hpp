@@ -39,6 +39,9 @@ class Solver {
  public:
   /// Relative size of a change of φ that is indistinguishable from its rounding (≈ 64 ulp).
   static constexpr double kRoundingLevel = 64.0 * std::numeric_limits<double>::epsilon();
+  /// ‖c‖ counts as stationary (no first-order direction reduces it) when ‖A_Fᵀc‖∞ is below this
+  /// fraction of ‖A‖_F‖c‖₂ (see violation_stationarity). Only then may a solve end `infeasible`.
+  static constexpr double kStationaryViolation = 1e-6;
 
   using VectorType = Vector<N>;
   using MatrixType = Eigen::Matrix<double, N, N>;
@@ -403,7 +406,8 @@ void Solver<N>::solve(const Problem<N>& problem, VectorType& q, Summary& summary
   // Augmented-Lagrangian outer step at the current point: multiplier update when ‖c‖∞ shrank
   // by feasibility_decrease since the last update; otherwise, once φ is minimised for this
   // (y, ρ) (`inner_done`), a tenfold penalty — or `infeasible` if the last raise already failed
-  // to reduce ‖c‖∞. Returns false when the solve must stop as infeasible.
+  // to reduce ‖c‖∞ and ‖c‖ is stationary (a violation that some direction still reduces means
+  // slow progress, not infeasibility). Returns false when the solve must stop as infeasible.
   const auto outer_step = [&](bool inner_done) {
     if (violation <= o.feasibility_decrease * violation_at_update ||
         violation <= o.constraint_tolerance) {
@@ -413,8 +417,9 @@ void Solver<N>::solve(const Problem<N>& problem, VectorType& q, Summary& summary
       penalty_raised = false;
     } else {
       if (!inner_done) return true;
-      if (rho_ >= o.max_penalty ||
-          (penalty_raised && violation > (1.0 - o.infeasibility_tolerance) * violation_at_raise)) {
+      if ((rho_ >= o.max_penalty ||
+           (penalty_raised && violation > (1.0 - o.infeasibility_tolerance) * violation_at_raise)) &&
+          violation_stationarity() <= kStationaryViolation) {
         status = Status::infeasible;
         message = "raising the penalty no longer reduces the violation";
         return false;
@@ -560,7 +565,7 @@ void Solver<N>::solve(const Problem<N>& problem, VectorType& q, Summary& summary
     multipliers_ = y_ + rho_ * current_.c;
     // However the loop ended, a violated constraint at a stationary point of ‖c‖ is infeasible.
     if (violation > o.constraint_tolerance && status != Status::numerical_failure &&
-        status != Status::infeasible && violation_stationarity() <= 1e-6) {
+        status != Status::infeasible && violation_stationarity() <= kStationaryViolation) {
       status = Status::infeasible;
       message = "constraint violation is stationary";
     }
