@@ -28,20 +28,9 @@ using conga::test::Vec7;
 class ForwardDynamicsOracle : public ::testing::TestWithParam<PandaVariant> {};
 
 TEST_P(ForwardDynamicsOracle, MatchesPinocchioAba) {
-  const auto& ref = conga::test::pinocchio_reference();
-  const auto model = conga::test::panda_dynamics_model<double>(GetParam());
-  Data<double, 7> data(model);
-  const Vec7 v = conga::test::ref_vector(ref["v_fixed"]);
-  const Vec7 tau = conga::test::ref_vector(ref["tau_fixed"]);
-  double worst = 0;
-  for (const auto& name : conga::test::reference_configs()) {
-    SCOPED_TRACE(name);
-    const auto& c = ref["variants"][conga::test::variant_key(GetParam())]["configs"][name];
-    const Vec7 ddq = forward_dynamics(model, data, conga::test::ref_vector(c["q"]), v, tau);
-    const double err = (ddq - conga::test::ref_vector(c["aba"])).cwiseAbs().maxCoeff();
-    EXPECT_LT(err, 1e-9);
-    worst = std::max(worst, err);
-  }
+  const double worst = conga::test::worst_error_against_pinocchio_aba(
+      GetParam(), 1e-9, [](const auto& model, auto& data, const Vec7& q, const Vec7& v,
+                           const Vec7& tau) -> Vec7 { return forward_dynamics(model, data, q, v, tau); });
   std::cout << "[ forward_dynamics vs pinocchio " << conga::test::variant_key(GetParam())
             << " ] worst |Δ| = " << worst << " rad/s²\n";
 }
