@@ -1,6 +1,4 @@
 # Example programs; each folder below holds one short program a user can copy.
-foreach(dir experiments demo algebra kinematics cdts optim render)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
-    add_subdirectory(${dir})
-  endif()
+foreach(dir experiments demo algebra)
+  add_subdirectory(${dir})
 endforeach()

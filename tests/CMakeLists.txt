@@ -17,11 +17,9 @@ endfunction()
 
 # CONGA_TEST_MODULES narrows the suite while one module is being worked on (default: all).
 set(CONGA_TEST_MODULES "all" CACHE STRING "Test folders to build (semicolon list, or all)")
-foreach(module algebra kinematics robots urdf dynamics cdts optim render examples quickstart)
+foreach(module algebra kinematics robots urdf dynamics cdts optim render examples quickstart umbrella)
   if(NOT CONGA_TEST_MODULES STREQUAL "all" AND NOT module IN_LIST CONGA_TEST_MODULES)
     continue()
   endif()
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
-    add_subdirectory(${module})
-  endif()
+  add_subdirectory(${module})
 endforeach()

@@ -1,8 +1,10 @@
 #pragma once
 /// conga's algebra: CGA G(4,1) multivectors, products, primitives, versors, exp and log.
-/// Everything but `conga/algebra/eigen.hpp` is free of Eigen.
+/// Free of Eigen; `conga/algebra/eigen.hpp` (interop) and `conga/algebra/product_matrix.hpp`
+/// (products as matrices) use it and are included on their own.
 #include "conga/algebra/basis.hpp"
 #include "conga/algebra/circle.hpp"
+#include "conga/algebra/exp_log.hpp"
 #include "conga/algebra/expression.hpp"
 #include "conga/algebra/jacobian.hpp"
 #include "conga/algebra/line.hpp"
@@ -18,6 +20,3 @@
 #include "conga/algebra/translator.hpp"
 #include "conga/algebra/types.hpp"
 #include "conga/algebra/versor.hpp"
-#if __has_include("conga/algebra/exp_log.hpp")
-#include "conga/algebra/exp_log.hpp"
-#endif

@@ -3,9 +3,7 @@ foreach(name jacobian_products half_motor relative_motor absolute_motor cooperat
              motor_target_residual primitive_reaching_residual cooperative_reaching_residual
              containment_residual distance_residual line_alignment_residual absolute_line_residual
              cooperative_task_space)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${name}_test.cpp)
-    conga_add_test(cdts_${name}_test SOURCES ${name}_test.cpp)
-  endif()
+  conga_add_test(cdts_${name}_test SOURCES ${name}_test.cpp)
 endforeach()
 find_package(Ceres QUIET)
 if(Ceres_FOUND)

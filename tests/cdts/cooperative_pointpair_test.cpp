@@ -118,12 +118,12 @@ TEST(CooperativePointpair, JacobianIsNotTheStackOfThePointJacobians) {
 
   // Cooperative residual Π × P and its Jacobian.
   constexpr Mask coop =
-      cdts::product_mask_v<ProductKind::commutator, masks::plane, masks::point_pair>;
+      product_mask_v<ProductKind::commutator, masks::plane, masks::point_pair>;
   const Multivector<double, coop> E = commutator(plane_target, P);
   Eigen::Matrix<double, mask_size(coop), 13> J_coop;
   cdts::commutator_columns<masks::point_pair>(plane_target, J_p, J_coop);
   // Stacked individual residuals Π ∧ X_k, each depending on its own arm only.
-  constexpr Mask ind = cdts::product_mask_v<ProductKind::outer, masks::plane, masks::point>;
+  constexpr Mask ind = product_mask_v<ProductKind::outer, masks::plane, masks::point>;
   const Multivector<double, ind> E1 = plane_target ^ X1, E2 = plane_target ^ X2;
   Eigen::Matrix<double, 2 * mask_size(ind), 13> J_ind = decltype(J_ind)::Zero();
   cdts::outer_right_columns<masks::point>(plane_target, J_x1, J_ind.block<mask_size(ind), 7>(0, 0));

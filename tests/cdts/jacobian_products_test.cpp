@@ -1,6 +1,7 @@
 // The column-by-column product rules: sandwich Jacobians of every primitive type under motors and
 // translators against finite differences along random curves, and the product/outer/commutator
-// column helpers against the products they stand for.
+// column helpers against the products they stand for, and the sandwich matrix against the
+// sandwich differential. (The product matrices themselves: tests/algebra/product_matrix_test.cpp.)
 #include "conga/cdts/jacobian_products.hpp"
 
 #include <gtest/gtest.h>
@@ -40,7 +41,7 @@ template <Mask MX>
 void check_sandwich(const MotorCurve& curve,
                     const Multivector<double, MX>& X,
                     const std::string& what) {
-  constexpr Mask out = cdts::sandwich_mask_v<masks::motor, MX>;
+  constexpr Mask out = sandwich_mask_v<masks::motor, MX>;
   Eigen::Matrix<double, mask_size(out), 3> J;
   const auto Y = cdts::sandwich_jacobian(curve.M0, curve.jacobian(), X, J);
   const auto Y_direct = apply(curve.M0, X);
@@ -124,24 +125,7 @@ TEST(ColumnProducts, EqualTheProductsColumnByColumn) {
   EXPECT_EQ(wide.leftCols<4>().norm(), 0.0);
 }
 
-template <ProductKind Kind, class A, class X>
-void check_product_matrices(const A& a, const X& x, const std::string& what) {
-  using T = double;
-  constexpr Mask left_out = cdts::product_mask_v<Kind, A::mask, X::mask>;
-  constexpr Mask right_out = cdts::product_mask_v<Kind, X::mask, A::mask>;
-  const auto L = cdts::left_product_matrix<Kind, X::mask>(a);
-  const Multivector<T, left_out> ax = ProductExpr<Kind, A, X>{{}, a, x};
-  EXPECT_LT((L * test::coefficients(x) - test::coefficients(ax)).cwiseAbs().maxCoeff(), 1e-14)
-      << what;
-  if constexpr (mask_size(right_out) > 0) {  // e.g. circle ⌋ point is identically zero
-    const auto R = cdts::right_product_matrix<Kind, X::mask>(a);
-    const Multivector<T, right_out> xa = ProductExpr<Kind, X, A>{{}, x, a};
-    EXPECT_LT((R * test::coefficients(x) - test::coefficients(xa)).cwiseAbs().maxCoeff(), 1e-14)
-        << what;
-  }
-}
-
-TEST(ProductMatrices, EqualTheTypedProducts) {
+TEST(SandwichMatrix, IsTheSandwichDifferential) {
   std::mt19937 rng(144);
   std::normal_distribution<double> n(0.0, 1.0);
   const auto random = [&](auto mv) {
@@ -149,27 +133,12 @@ TEST(ProductMatrices, EqualTheTypedProducts) {
     return mv;
   };
   for (int trial = 0; trial < 50; ++trial) {
-    const auto M = random(Motor<double>{});
-    const auto X = random(Point<double>{});
-    const auto P = random(PointPair<double>{});
     const auto C = random(Circle<double>{});
-    const auto L = random(Line<double>{});
-    const auto S = random(Sphere<double>{});
-    check_product_matrices<ProductKind::geometric>(M, random(Motor<double>{}), "motor motor");
-    check_product_matrices<ProductKind::geometric>(M, X, "motor point");
-    check_product_matrices<ProductKind::outer>(X, random(Point<double>{}), "point ^ point");
-    check_product_matrices<ProductKind::outer>(C, P, "circle ^ pair");
-    check_product_matrices<ProductKind::commutator>(C, P, "circle x pair");
-    check_product_matrices<ProductKind::commutator>(S, P, "sphere x pair");
-    check_product_matrices<ProductKind::commutator>(L, random(Line<double>{}), "line x line");
-    check_product_matrices<ProductKind::left_contraction>(X, C, "point | circle");
-    check_product_matrices<ProductKind::scalar>(X, random(Point<double>{}), "point . point");
-    // The sandwich matrix is the sandwich differential.
     const Motor<double> V = test::random_unit_motor(rng);
-    const auto Smat = cdts::sandwich_matrix(V, C);
+    const auto S = cdts::sandwich_matrix(V, C);
     const cdts::SandwichDifferential<double, masks::motor, masks::circle> d(V, C);
     const auto dV = random(Motor<double>{});
-    EXPECT_LT((Smat * test::coefficients(dV) - test::coefficients(d(dV))).cwiseAbs().maxCoeff(),
+    EXPECT_LT((S * test::coefficients(dV) - test::coefficients(d(dV))).cwiseAbs().maxCoeff(),
               1e-13);
   }
 }

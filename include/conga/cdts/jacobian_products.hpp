@@ -17,12 +17,11 @@
 /// two terms add up to 2⟨A⟩_g; the sandwich keeps only grade g, one product per column instead
 /// of two.
 ///
-/// For speed, the same rules are also available as matrices: the linear map x ↦ a ∘ x (or
-/// x ↦ x ∘ b) of a typed product with one operand fixed is a small dense matrix whose entries are
-/// read off the algebra's compile-time product table (column j of it is a ∘ e_j, the typed product
-/// with the j-th basis blade). A chain of such maps is then one or two small matrix products
-/// (vectorised by Eigen) per Jacobian instead of one typed product per column and per factor —
-/// which is how relative_motor, absolute_motor, the pointpair and the residuals use them.
+/// For speed, the same rules are also available as matrices, built on the algebra's product
+/// matrices (conga/algebra/product_matrix.hpp: the linear map x ↦ a ∘ x of a typed product with
+/// one operand fixed). A chain of such maps is then one or two small matrix products (vectorised
+/// by Eigen) per Jacobian instead of one typed product per column and per factor — which is how
+/// relative_motor, absolute_motor, the pointpair and the residuals use them.
 /// Output matrices are written in place (lvalue matrices, or block expressions such as
 /// `J.leftCols<7>()` passed as temporaries) and must already have the right size.
 #include <Eigen/Core>
@@ -30,18 +29,11 @@
 #include <utility>
 
 #include "conga/algebra/operations.hpp"
+#include "conga/algebra/product_matrix.hpp"
 #include "conga/algebra/versor.hpp"
 #include "conga/cdts/types.hpp"
 
 namespace conga::cdts {
-
-/// Blades of a product of typed operands (what the algebra deduces at compile time).
-template <ProductKind Kind, Mask A, Mask B>
-inline constexpr Mask product_mask_v = detail::product_mask(Kind, A, B);
-
-/// Blades of the sandwich V X Ṽ with the concrete type `apply` returns.
-template <Mask V, Mask X>
-inline constexpr Mask sandwich_mask_v = detail::sandwich_mask(V, X);
 
 namespace jacobian_detail {
 
@@ -74,71 +66,7 @@ inline constexpr bool is_homogeneous_v = [] {
   return grades == 1;
 }();
 
-/// Storage index in `In` of the n-th blade of the sub-mask `used` (used ⊆ In).
-constexpr int storage_index_of_nth(Mask in, Mask used, int n) {
-  for (int i = 0; i < 32; ++i)
-    if (contains(used, i) && n-- == 0) return storage_index(in, i);
-  return -1;
-}
-
-/// The sign of each blade of M under reversion (+1 for grades 0, 1, 4, 5; −1 for 2, 3).
-template <class T, Mask M>
-[[nodiscard]] Eigen::Matrix<T, mask_size(M), 1> reverse_signs() {
-  Eigen::Matrix<T, mask_size(M), 1> s;
-  int k = 0;
-  for (int i = 0; i < 32; ++i)
-    if (contains(M, i))
-      s[k++] = T(detail::involution_sign(Involution::reverse, detail::grade_of(i)));
-  return s;
-}
-
 }  // namespace jacobian_detail
-
-/// The matrix L of x ↦ ⟨a ∘ x⟩_Out for x with blades In (∘ = the product `Kind`):
-/// coefficients(⟨a ∘ x⟩_Out) = L · coefficients(x), |Out| × |In|. Built from the algebra's product
-/// table for (a's blades, In, Out), so it is exactly the typed product.
-template <ProductKind Kind, Mask In, Mask Out, class T, Mask MA>
-[[nodiscard]] Eigen::Matrix<T, mask_size(Out), mask_size(In)> left_product_matrix(
-    const Multivector<T, MA>& a) {
-  using Table = detail::ProductTable<Kind, MA, In, Out>;
-  const auto used = a.template eval<Table::used_a>();
-  Eigen::Matrix<T, mask_size(Out), mask_size(In)> L;
-  L.setZero();
-  [&]<std::size_t... I>(std::index_sequence<I...>) {
-    ((L(Table::terms[I].k,
-        jacobian_detail::storage_index_of_nth(In, Table::used_b, Table::terms[I].j)) +=
-      T(Table::terms[I].coef) * used.c[static_cast<std::size_t>(Table::terms[I].i)]),
-     ...);
-  }
-  (std::make_index_sequence<Table::terms.size()>{});
-  return L;
-}
-template <ProductKind Kind, Mask In, class T, Mask MA>
-[[nodiscard]] auto left_product_matrix(const Multivector<T, MA>& a) {
-  return left_product_matrix<Kind, In, product_mask_v<Kind, MA, In>>(a);
-}
-
-/// The matrix R of x ↦ ⟨x ∘ b⟩_Out for x with blades In, |Out| × |In|.
-template <ProductKind Kind, Mask In, Mask Out, class T, Mask MB>
-[[nodiscard]] Eigen::Matrix<T, mask_size(Out), mask_size(In)> right_product_matrix(
-    const Multivector<T, MB>& b) {
-  using Table = detail::ProductTable<Kind, In, MB, Out>;
-  const auto used = b.template eval<Table::used_b>();
-  Eigen::Matrix<T, mask_size(Out), mask_size(In)> R;
-  R.setZero();
-  [&]<std::size_t... I>(std::index_sequence<I...>) {
-    ((R(Table::terms[I].k,
-        jacobian_detail::storage_index_of_nth(In, Table::used_a, Table::terms[I].i)) +=
-      T(Table::terms[I].coef) * used.c[static_cast<std::size_t>(Table::terms[I].j)]),
-     ...);
-  }
-  (std::make_index_sequence<Table::terms.size()>{});
-  return R;
-}
-template <ProductKind Kind, Mask In, class T, Mask MB>
-[[nodiscard]] auto right_product_matrix(const Multivector<T, MB>& b) {
-  return right_product_matrix<Kind, In, product_mask_v<Kind, In, MB>>(b);
-}
 
 /// The matrix of the sandwich differential dV ↦ 2⟨dV (X Ṽ)⟩ (see SandwichDifferential): the
 /// Jacobian of V X Ṽ is this matrix times ∂V/∂q. |apply(V, X)| × |V|.

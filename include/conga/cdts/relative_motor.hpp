@@ -29,7 +29,7 @@ Motor<T> relative_motor(const ArmKinematics<T, N1>& arm1,
         left_product_matrix<ProductKind::geometric, masks::motor, masks::motor>(M2_reverse)
             .lazyProduct(arm1.jacobian);
     const Eigen::Matrix<T, 8, 8> arm2_map =
-        jacobian_detail::reverse_signs<T, masks::motor>().asDiagonal() *
+        reverse_signs<T, masks::motor>().asDiagonal() *
         left_product_matrix<ProductKind::geometric, masks::motor, masks::motor>(
             Motor<T>(reverse(arm1.motor)));
     J_mr_q->rightCols(n2) = arm2_map.lazyProduct(arm2.jacobian);
