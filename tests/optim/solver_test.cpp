@@ -448,6 +448,59 @@ TEST(Solver, UnconstrainedArmStaysPut) {
   EXPECT_LE((q - q0).tail<3>().norm(), 1e-12);
 }
 
+/// The planar analogue of reach_circle (eq. 23): two 4-link arms keep the vector between their
+/// end points while both end points move onto a circle. The pair fits on the circle rigidly, so
+/// the minimum is 0 and the multipliers there are 0, while the first steps, far from the circle,
+/// see large constraint forces. A BFGS curvature estimate that kept those forces' curvature made
+/// the steps along the circle tiny: before S was scaled down with ‖ŷ‖, four of these five cases
+/// ended at max_iterations (300).
+TEST(Solver, ZeroMultiplierSolutionAfterLargeEarlyForces) {
+  const PlanarArm<4> arm1{{0.4, 0.35, 0.3, 0.2}, {0.0, -0.5}};
+  const PlanarArm<4> arm2{{0.4, 0.35, 0.3, 0.2}, {0.0, 0.5}};
+  Vector<8> q0;
+  q0 << 0.9, -0.6, -0.5, -0.3, -0.9, 0.6, 0.5, 0.3;
+  const auto none = static_cast<Eigen::Matrix<double, 2, 4>*>(nullptr);
+  const Eigen::Vector2d d0 = arm2.end_point(q0.tail<4>(), none) - arm1.end_point(q0.head<4>(), none);
+  struct Case {
+    double radius, center_x;
+  };
+  for (const Case& circle : {Case{0.55, 0.6}, Case{0.55, 0.9}, Case{0.6, 0.6}, Case{0.8, 0.6},
+                             Case{0.8, 0.9}}) {
+    const Eigen::Vector2d c(circle.center_x, 0.0);
+    const double R = circle.radius;
+    Problem<8> problem;
+    problem.add_residual(2, [&](const Vector<8>& q, ValueRef r, JacobianRef<8>* J) {
+      Eigen::Matrix<double, 2, 4> J1, J2;
+      r = arm2.end_point(q.tail<4>(), &J2) - arm1.end_point(q.head<4>(), &J1) - d0;
+      if (J != nullptr) {
+        J->leftCols<4>() = -J1;
+        J->rightCols<4>() = J2;
+      }
+    });
+    problem.add_constraint(2, [&](const Vector<8>& q, ValueRef value, JacobianRef<8>* J) {
+      Eigen::Matrix<double, 2, 4> J1, J2;
+      const Eigen::Vector2d x1 = arm1.end_point(q.head<4>(), &J1) - c;
+      const Eigen::Vector2d x2 = arm2.end_point(q.tail<4>(), &J2) - c;
+      value[0] = x1.squaredNorm() - R * R;
+      value[1] = x2.squaredNorm() - R * R;
+      if (J != nullptr) {
+        J->setZero();
+        J->block<1, 4>(0, 0) = 2.0 * x1.transpose() * J1;
+        J->block<1, 4>(1, 4) = 2.0 * x2.transpose() * J2;
+      }
+    });
+    Options options;
+    options.max_iterations = 300;
+    Vector<8> q = q0;
+    const Summary s = solve(problem, q, options);
+    SCOPED_TRACE(testing::Message() << "radius " << R << ", centre x " << circle.center_x);
+    EXPECT_EQ(s.status, Status::converged) << s.brief_report();
+    EXPECT_LE(s.final_cost, 1e-20);
+    EXPECT_LE(s.constraint_violation, 1e-10);
+    EXPECT_LE(s.iterations, 100);
+  }
+}
+
 TEST(Solver, UnreachableTargetIsInfeasibleWithBestEffort) {
   // Links 1 + 1 cannot reach (3, 0): the best effort stretches the arm towards it.
   PlanarArm<2> arm{{1.0, 1.0}, {0, 0}};

@@ -130,10 +130,18 @@ class Solver {
 
   /// G = MᵀM for a tall M with few columns: column dot products on one triangle, mirrored.
   /// (Eigen's general product packs its operands, which costs more than it saves at n = 14.)
+  /// The two stores are separate statements on purpose: written as G(i, j) = G(j, i) = dot,
+  /// g++ 12 -O2 left entries of a fixed-size 8×8 G unwritten once the solve was inlined into
+  /// its caller (valgrind: uninitialised reads; clang, -O1 and -fno-strict-aliasing were fine).
   static void gram(const JacobianType& M, MatrixType& G) {
     const Eigen::Index n = M.cols();
-    for (Eigen::Index j = 0; j < n; ++j)
-      for (Eigen::Index i = j; i < n; ++i) G(i, j) = G(j, i) = M.col(i).dot(M.col(j));
+    for (Eigen::Index j = 0; j < n; ++j) {
+      for (Eigen::Index i = j; i < n; ++i) {
+        const double dot = M.col(i).dot(M.col(j));
+        G(i, j) = dot;
+        G(j, i) = dot;
+      }
+    }
   }
 
   /// JᵀJ, Jᵀr̃ and AᵀA at the current point.
