@@ -452,7 +452,7 @@ TEST(Solver, UnconstrainedArmStaysPut) {
 /// end points while both end points move onto a circle. The pair fits on the circle rigidly, so
 /// the minimum is 0 and the multipliers there are 0, while the first steps, far from the circle,
 /// see large constraint forces. A BFGS curvature estimate that kept those forces' curvature made
-/// the steps along the circle tiny: before S was scaled down with ‖ŷ‖, four of these five cases
+/// the steps along the circle tiny: before S was scaled down with ‖ŷ‖, three of these five cases
 /// ended at max_iterations (300).
 TEST(Solver, ZeroMultiplierSolutionAfterLargeEarlyForces) {
   const PlanarArm<4> arm1{{0.4, 0.35, 0.3, 0.2}, {0.0, -0.5}};
