@@ -89,6 +89,21 @@ inline auto joint_change_residual(const Configuration& q0) {
   };
 }
 
+/// The pattern of eq. 23 that experiments A and C share: min ½‖q − q0‖² subject to
+/// constraint(q) = 0 (`rows` rows), with the joint limits as bounds.
+template <class Constraint>
+Problem minimal_change_problem(const System& system,
+                               const Configuration& q0,
+                               int rows,
+                               const Constraint& constraint,
+                               const std::string& name) {
+  Problem problem;
+  problem.add_residual(14, joint_change_residual(q0), 1.0, "joint change");
+  problem.add_constraint(rows, constraint, name);
+  problem.set_bounds(system.lower_limits(), system.upper_limits());
+  return problem;
+}
+
 /// The end-effector position of arm k (1 or 2) at q.
 inline Eigen::Vector3d end_effector_position(const System& system, const Configuration& q, int k) {
   const Motor<double> M =

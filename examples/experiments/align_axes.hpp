@@ -123,10 +123,8 @@ inline AlignAxesRun solve_align_x_axes(const System& system,
   const Line<double> x_axis = end_effector_x_axis();
   auto workspace = cdts::make_workspace(system);
   const cdts::LineAlignmentResidual align(workspace, x_axis, x_axis);
-  Problem problem;
-  problem.add_residual(14, joint_change_residual(q0), 1.0, "joint change");
-  problem.add_constraint(align.rows(), align, "M1 L1 M1~ x M2 L2 M2~");
-  problem.set_bounds(system.lower_limits(), system.upper_limits());
+  const Problem problem =
+      minimal_change_problem(system, q0, align.rows(), align, "M1 L1 M1~ x M2 L2 M2~");
 
   AlignAxesRun run;
   run.equation = 24;
@@ -163,10 +161,8 @@ inline AlignAxesRun solve_level_absolute_z(const System& system,
   run.initial_tilt = angle_between_lines(absolute_z_direction(), Eigen::Vector3d::UnitZ());
 
   const cdts::AbsoluteLineResidual level(workspace, z_axis);
-  Problem problem;
-  problem.add_residual(14, joint_change_residual(q0), 1.0, "joint change");
-  problem.add_constraint(level.rows(), level, "Ta L Ta~ x Ma L Ma~");
-  problem.set_bounds(system.lower_limits(), system.upper_limits());
+  const Problem problem =
+      minimal_change_problem(system, q0, level.rows(), level, "Ta L Ta~ x Ma L Ma~");
   run.summary = solve(backend, problem, run.q, options);
   workspace->set_configuration(run.q);
   run.absolute_z = describe(apply(workspace->absolute_motor(), z_axis));

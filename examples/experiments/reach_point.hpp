@@ -123,11 +123,7 @@ inline Problem reach_point_problem(const System& system,
                                    const Eigen::Vector3d& target) {
   auto workspace = cdts::make_workspace(system);
   const SeparatedReachingResidual reach(workspace, target);
-  Problem problem;
-  problem.add_residual(14, joint_change_residual(q0), 1.0, "joint change");
-  problem.add_constraint(reach.rows(), reach, "X_target ^ P / |x1 - x2|");
-  problem.set_bounds(system.lower_limits(), system.upper_limits());
-  return problem;
+  return minimal_change_problem(system, q0, reach.rows(), reach, "X_target ^ P / |x1 - x2|");
 }
 
 /// Solves eq. 22 (reach_point_problem) for one target from q0.
