@@ -23,7 +23,8 @@ Before timing anything the script checks that the two problems are the same prob
   3. cold solves to convergence reach the same optimal cost to 1e-6 relative for every N.
 It exits non-zero if any check fails.
 
-Timings (each a median over --reps repetitions; one repetition runs for >= --min-time s):
+Timings (medians over --reps repetitions of >= --min-time s each; with --conga-bench each
+repetition runs ilqr_bench once and then Crocoddyl once, so both see the same machine load):
   cold      solve from u = 0 to convergence; per iteration = cold time / backward passes
             (Crocoddyl's count taken with a callback in an untimed run);
   mpc       closed loop at 100 Hz: the plant is the model; per tick, shift the last solution,
@@ -31,8 +32,8 @@ Timings (each a median over --reps repetitions; one repetition runs for >= --min
             not timed), as ilqr_bench's Reach_MpcStep does. The Python-side list shift is outside
             the timer; the list-to-std::vector conversion in the call is inside (a few us).
 Both CPU time (process_time, what the table reports, as Google Benchmark's cpu_time) and wall
-time are measured. With --conga-bench the script also runs ilqr_bench for each horizon just
-before Crocoddyl (back to back) and prints the table with ratios.
+time are measured. With --conga-bench the table gives ratios Crocoddyl / conga, each the median
+of the ratios within the repetition pairs.
 
 Usage:
   python3 -m venv /tmp/crocovenv
@@ -226,16 +227,14 @@ def conga_report(bench):
     return json.loads(out.stdout)
 
 
-def conga_timings(bench, horizon, reps):
-    """Medians of Reach_Cold/N and Reach_MpcStep/N over `reps` repetitions (Google Benchmark)."""
+def conga_timings(bench, horizon, min_time):
+    """One repetition of Reach_Cold/N and Reach_MpcStep/N (Google Benchmark), in seconds."""
     out = subprocess.run(
         [bench, "--benchmark_filter=^Reach_(Cold|MpcStep)/%d$" % horizon,
-         "--benchmark_repetitions=%d" % reps, "--benchmark_report_aggregates_only=true",
-         "--benchmark_format=json"], check=True, capture_output=True, text=True)
+         "--benchmark_min_time=%g" % min_time, "--benchmark_format=json"],
+        check=True, capture_output=True, text=True)
     result = {}
     for b in json.loads(out.stdout)["benchmarks"]:
-        if b.get("aggregate_name") != "median":
-            continue
         scale = {"ns": 1e-9, "us": 1e-6, "ms": 1e-3, "s": 1.0}[b["time_unit"]]
         entry = {"cpu": b["cpu_time"] * scale, "wall": b["real_time"] * scale}
         for key in ("per_iteration", "iterations", "cost"):
@@ -318,44 +317,67 @@ def main():
     if a.check_only:
         return
 
-    # 4. timings, back to back per horizon
+    # 4. timings: for each horizon, repetitions alternate between ilqr_bench and Crocoddyl, so
+    # that both see the same machine load; ratios are taken within each pair.
     dt = spec["dt"]
     rows = []
     for N in a.horizons:
-        ours = conga_timings(a.conga_bench, N, a.reps) if a.conga_bench else None
         problem, x0, solver = problems[N]
-        cold_cpu, cold_wall = time_cold(problem, x0, a.min_time, a.reps)
-        mpc_cpu, mpc_wall = time_mpc(problem, x0, dt, a.min_time, a.reps)
+        reps = {"ours": [], "croc": []}
+        for _ in range(a.reps):
+            if a.conga_bench:
+                reps["ours"].append(conga_timings(a.conga_bench, N, a.min_time))
+            cold_cpu, cold_wall = time_cold(problem, x0, a.min_time, 1)
+            mpc_cpu, mpc_wall = time_mpc(problem, x0, dt, a.min_time, 1)
+            reps["croc"].append({"cold": cold_cpu, "cold_wall": cold_wall, "mpc": mpc_cpu,
+                                 "mpc_wall": mpc_wall,
+                                 "per_iteration": cold_cpu / iterations[N]})
+        med = statistics.median
+        croc = {k: med(r[k] for r in reps["croc"]) for k in reps["croc"][0]}
+        croc["iterations"] = iterations[N]
         ph = phases(problem, solver)
-        croc = {"cold": cold_cpu, "cold_wall": cold_wall, "iterations": iterations[N],
-                "per_iteration": cold_cpu / iterations[N], "mpc": mpc_cpu, "mpc_wall": mpc_wall}
-        rows.append((N, ours, croc))
         print("N = %3d crocoddyl: cold %.3f ms (wall %.3f) / %d iterations = %.1f us per "
               "iteration; MPC tick %.1f us (wall %.1f); phases over %d nodes: %s"
-              % (N, 1e3 * cold_cpu, 1e3 * cold_wall, iterations[N], 1e6 * croc["per_iteration"],
-                 1e6 * mpc_cpu, 1e6 * mpc_wall, N + 1,
+              % (N, 1e3 * croc["cold"], 1e3 * croc["cold_wall"], iterations[N],
+                 1e6 * croc["per_iteration"], 1e6 * croc["mpc"], 1e6 * croc["mpc_wall"], N + 1,
                  ", ".join("%s %.1f us" % (k, 1e6 * v) for k, v in ph.items())), flush=True)
-        if ours:
+        ours = None
+        if a.conga_bench:
+            o = reps["ours"]
+            ours = {"cold": med(r["cold"]["cpu"] for r in o),
+                    "cold_wall": med(r["cold"]["wall"] for r in o),
+                    "per_iteration": med(r["cold"]["per_iteration"] for r in o),
+                    "iterations": o[-1]["cold"]["iterations"],
+                    "mpc": med(r["mpc"]["cpu"] for r in o),
+                    "mpc_wall": med(r["mpc"]["wall"] for r in o)}
+            ratios = {k: med(c[k] / (r["cold"]["cpu"] if k == "cold" else
+                                     r["cold"]["per_iteration"] if k == "per_iteration" else
+                                     r["mpc"]["cpu"])
+                             for r, c in zip(o, reps["croc"]))
+                      for k in ("per_iteration", "cold", "mpc")}
+            ours["ratios"] = ratios
             print("N = %3d conga:     cold %.3f ms (wall %.3f) / %d iterations = %.1f us per "
                   "iteration; MPC tick %.1f us (wall %.1f)"
-                  % (N, 1e3 * ours["cold"]["cpu"], 1e3 * ours["cold"]["wall"],
-                     ours["cold"]["iterations"], 1e6 * ours["cold"]["per_iteration"],
-                     1e6 * ours["mpc"]["cpu"], 1e6 * ours["mpc"]["wall"]), flush=True)
+                  % (N, 1e3 * ours["cold"], 1e3 * ours["cold_wall"], ours["iterations"],
+                     1e6 * ours["per_iteration"], 1e6 * ours["mpc"], 1e6 * ours["mpc_wall"]),
+                  flush=True)
+        rows.append((N, ours, croc))
 
     if not a.conga_bench:
         return
-    print("\nCPU times, medians of %d repetitions (ratio = Crocoddyl / conga)\n" % a.reps)
+    print("\nCPU times, medians of %d alternating repetitions; ratio = Crocoddyl / conga, the "
+          "median of the per-repetition ratios; load average now %.2f\n"
+          % (a.reps, os.getloadavg()[0]))
     print("| N | per iteration: conga | Crocoddyl | ratio | cold solve: conga (iter.) | "
           "Crocoddyl (iter.) | ratio | MPC tick: conga | Crocoddyl | ratio |")
     print("|---|---|---|---|---|---|---|---|---|---|")
     for N, ours, croc in rows:
-        oi, ci = ours["cold"]["per_iteration"], croc["per_iteration"]
-        oc, cc = ours["cold"]["cpu"], croc["cold"]
-        om, cm = ours["mpc"]["cpu"], croc["mpc"]
+        r = ours["ratios"]
         print("| %d | %.0f µs | %.0f µs | %.1f× | %.2f ms (%d) | %.2f ms (%d) | %.1f× | %.0f µs | "
-              "%.0f µs | %.1f× |" % (N, 1e6 * oi, 1e6 * ci, ci / oi, 1e3 * oc,
-                                     ours["cold"]["iterations"], 1e3 * cc, croc["iterations"],
-                                     cc / oc, 1e6 * om, 1e6 * cm, cm / om))
+              "%.0f µs | %.1f× |" % (N, 1e6 * ours["per_iteration"], 1e6 * croc["per_iteration"],
+                                     r["per_iteration"], 1e3 * ours["cold"], ours["iterations"],
+                                     1e3 * croc["cold"], croc["iterations"], r["cold"],
+                                     1e6 * ours["mpc"], 1e6 * croc["mpc"], r["mpc"]))
 
 
 if __name__ == "__main__":
