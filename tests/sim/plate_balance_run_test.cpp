@@ -1,11 +1,7 @@
 // Experiment D (paper section IV-D) in closed loop on conga's own plant: lift 20 cm, hold level,
 // a push on one hand at t = 3 s, hold again. Thresholds from the issue; each figure is printed.
-//
-// The grasp is the plant's 6-D spring-damper at a tenth of its default stiffness (5e3 N/m,
-// 100 N·m/rad). With the default (5e4 N/m, 1e3 N·m/rad) this controller goes unstable during
-// the lift (tilt ×3 every 0.25 s from t ≈ 0.5 s; without the plate, or with the MPC alone on
-// its own model, the same lift is level to 0.01°): the 1 kHz joint PD does not see the stiff
-// coupling between the two arms. Open issue, stated in docs/sim.md.
+// The plant's default (stiff) grasp; a second run with a ten times softer grasp shows the loop
+// does not depend on one stiffness.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -19,7 +15,7 @@ namespace {
 
 using namespace conga;
 
-sim::RigidPlatePlantOptions compliant_grasp() {
+sim::RigidPlatePlantOptions soft_grasp() {
   sim::RigidPlatePlantOptions options;
   options.grasp.translational_stiffness = 5e3;
   options.grasp.rotational_stiffness = 100.0;
@@ -28,10 +24,10 @@ sim::RigidPlatePlantOptions compliant_grasp() {
   return options;
 }
 
-TEST(PlateBalanceRun, LiftsHoldsLevelAndRecoversFromAPush) {
+void lift_hold_push(const sim::RigidPlatePlantOptions& options) {
   const auto rig = robots::dual_panda_rig();
   const sim::DualVector q0 = sim::plate_grasp_configuration(rig);
-  sim::RigidPlatePlant plant(compliant_grasp(), rig);
+  sim::RigidPlatePlant plant(options, rig);
   sim::PlateBalanceController controller(rig, q0);
   sim::PlateBalanceSettings settings;
   settings.duration = 5.0;
@@ -61,6 +57,29 @@ TEST(PlateBalanceRun, LiftsHoldsLevelAndRecoversFromAPush) {
   EXPECT_EQ(m.torque_limit_violations, 0);
   EXPECT_EQ(m.mpc_failed_ticks, 0);
   EXPECT_EQ(m.mpc_ticks, 500);
+}
+
+TEST(PlateBalanceRun, LiftsHoldsLevelAndRecoversFromAPush) { lift_hold_push({}); }
+
+TEST(PlateBalanceRun, ASoftGraspWorksToo) { lift_hold_push(soft_grasp()); }
+
+TEST(PlateBalanceRun, UndisturbedHoldKeepsTheRobotsStill) {
+  const auto rig = robots::dual_panda_rig();
+  const sim::DualVector q0 = sim::plate_grasp_configuration(rig);
+  sim::RigidPlatePlant plant({}, rig);
+  sim::PlateBalanceParameters parameters;
+  parameters.lift_height = 0.0;  // hold from the start: 5 s of pure hold after settling
+  parameters.lift_duration = 0.5;
+  sim::PlateBalanceController controller(rig, q0, parameters);
+  sim::PlateBalanceSettings settings;
+  settings.duration = 5.5;
+  const sim::PlateBalanceRun run = sim::run_plate_balance(plant, controller, q0, settings);
+  ASSERT_FALSE(run.aborted) << run.message;
+  std::printf("undisturbed: drift %.2e m, tilt %.2e deg\n", run.metrics.hold_drift_m,
+              run.metrics.hold_max_tilt_deg);
+  EXPECT_LE(run.metrics.hold_drift_m, 1e-3);
+  EXPECT_LE(run.metrics.hold_max_tilt_deg, 0.05);
+  EXPECT_LE((plant.q() - q0).cwiseAbs().maxCoeff(), 0.01);
 }
 
 TEST(PlateBalanceRun, NonFiniteMeasurementStopsWithAMessage) {

@@ -51,7 +51,11 @@ struct PlateBalanceParameters {
   int iterations_per_tick = 2;   ///< iLQR iterations per tick, warm-started
   double weight_grasp_line = 100.0;     ///< eq. 24
   double weight_level = 2000.0;         ///< eq. 25 (L = z axis)
-  double weight_relative = 1000.0;      ///< relative motor at its start value
+  /// Relative motor at its start value. It must dominate the tracking terms: the MPC's model has
+  /// no grasp, and a relative motion it trades for level or height is an internal strain of the
+  /// stiff grasp that feeds back into both arms. At 1e3 the loop went unstable during the lift
+  /// with the plant's default grasp (tilt ×3 every 0.25 s); at 1e4 the hold is level to 0.001°.
+  double weight_relative = 1e4;
   double weight_position = 500.0;       ///< absolute position vs the lift reference
   double weight_stay_close = 1.0;       ///< q − q(tick): move as little as possible
   double weight_posture = 0.1;          ///< q − q_start: keeps the redundant arms' posture
