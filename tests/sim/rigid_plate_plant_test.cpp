@@ -69,34 +69,9 @@ TEST(RigidPlatePlant, InvalidOptionsThrowAtConstruction) {
   EXPECT_TRUE(RigidPlatePlantOptions{}.is_valid());
 }
 
-TEST(RigidPlatePlant, GravityCompensatedHoldKeepsArmsAndPlateStillForTenSeconds) {
-  RigidPlatePlant plant;
-  ASSERT_EQ(plant.reset(home(), DualVector::Zero()), PlantStatus::ok);
-  HoldController ctl(plant, 100.0, 10.0);
-  // The grasps settle under the plate's weight first: its static sag is m g / (2 k_t) ≈ 0.1 mm.
-  ASSERT_EQ(hold(plant, ctl, home(), 200), PlantStatus::ok);
-  const Pose start = plant.plate_pose();
-  const DualVector q_start = plant.q();
-  double worst_plate = 0.0, worst_tilt = 0.0;
-  for (int k = 0; k < 10000; ++k) {
-    ASSERT_EQ(plant.step(ctl.torque(plant, home())), PlantStatus::ok) << k;
-    worst_plate = std::max(worst_plate, distance(plant.plate_pose(), start));
-    worst_tilt = std::max(worst_tilt, plant.plate_tilt());
-  }
-  EXPECT_LE(worst_plate, 1e-3);
-  EXPECT_LE(worst_plate, 1e-5);  // in fact it does not move at all at this scale
-  EXPECT_LE(worst_tilt, 1e-4);
-  EXPECT_LE((plant.q() - q_start).cwiseAbs().maxCoeff(), 1e-5);
-  EXPECT_LE(plant.qd().cwiseAbs().maxCoeff(), 1e-6);
-  EXPECT_NEAR(plant.time(), 10.2, 1e-12);
-  EXPECT_EQ(plant.counters().steps, 10200);
-  EXPECT_EQ(plant.counters().saturated_steps, 0);
-  EXPECT_EQ(plant.counters().position_limit_steps, 0);
-  EXPECT_EQ(plant.counters().velocity_limit_steps, 0);
-  // Each grasp carries half the weight: the spring stretches by m g / (2 k_t).
-  const double sag = 9.81 / (2.0 * 5.0e4);
-  EXPECT_NEAR(plant.grasp_error(0).translation, sag, 0.05 * sag);
-  EXPECT_NEAR(plant.grasp_wrench(0).z(), -0.5 * 9.81, 1e-3);
+TEST(RigidPlatePlant, GravityCompensatedHoldKeepsArmsAndPlateStill) {
+  // Three seconds here; rigid_plate_plant_long_test.cpp holds for ten (label `long`).
+  test::expect_still_hold(3000);
 }
 
 TEST(RigidPlatePlant, WithoutTheHoldingTorquesTheArmsAndThePlateFall) {

@@ -19,7 +19,6 @@
 ///    needs sub-steps (it is the cross-check of the implicit step).
 ///  - torques saturate at the effort limits; a joint reaching a position limit stops there
 ///    inelastically; joint speeds are clamped to the velocity limits.
-#include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <array>
@@ -32,6 +31,7 @@
 #include <vector>
 
 #include "conga/algebra/eigen.hpp"
+#include "conga/dynamics/cholesky.hpp"
 #include "conga/dynamics/crba.hpp"
 #include "conga/dynamics/data.hpp"
 #include "conga/dynamics/energy.hpp"
@@ -243,7 +243,7 @@ class GaussianSource {
   for (int i = 0; i < 2; ++i) {
     A[i].setIdentity();
     A[i].topRightCorner<3, 3>() = -plant_detail::skew(hand_positions[i] - plate_center);
-    if (active[i]) S += A[i].transpose() * K * A[i];
+    if (active[i]) S += A[i].transpose().lazyProduct(K.lazyProduct(A[i]));
   }
   std::array<Vector6d, 2> out{Vector6d::Zero(), Vector6d::Zero()};
   if (!active[0] && !active[1]) return out;
@@ -251,9 +251,13 @@ class GaussianSource {
   weight.head<3>() = plate_mass * gravity;
   // Plate displaced by δ with the hands held: grasp i's spring reads s_i = −A_i δ and pulls the
   // hand with w_i = K A_i δ; the plate is in equilibrium when Σ A_iᵀ w_i = its weight.
-  const Vector6d delta = S.ldlt().solve(weight);
+  Eigen::Matrix<double, 6, 6> L;
+  Vector6d inverse_diagonal;
+  if (!dynamics::cholesky_factor(S, L, inverse_diagonal)) return out;  // zero stiffness
+  Vector6d delta = weight;
+  dynamics::cholesky_solve_in_place(L, inverse_diagonal, delta);
   for (int i = 0; i < 2; ++i)
-    if (active[i]) out[i] = K * A[i] * delta;
+    if (active[i]) out[i] = K.lazyProduct(A[i].lazyProduct(delta));
   return out;
 }
 
@@ -534,7 +538,7 @@ class RigidPlatePlant final : public Plant {
   /// Plate bias: gravity and the gyroscopic moment −ω × (I ω), world axes; I in world axes.
   void plate_terms(Eigen::Matrix3d& inertia_world, Vector6d& force) const {
     const Eigen::Matrix3d R = plate_orientation_.toRotationMatrix();
-    inertia_world = R * plate_inertia_body_ * R.transpose();
+    inertia_world = R.lazyProduct(plate_inertia_body_.diagonal().asDiagonal() * R.transpose());
     force.head<3>() = options_.plate.mass * options_.gravity;
     force.tail<3>() = -plate_angular_velocity_.cross(inertia_world * plate_angular_velocity_);
     force += disturbance_[2];
@@ -542,61 +546,96 @@ class RigidPlatePlant final : public Plant {
 
   /// v⁺ from (M + h D̄ + h² K̄) v⁺ = M v + h (f − G̃ᵀ K s) — see docs/math/plant.md §3.
   bool implicit_velocities(double h) {
+    // Written as index loops over A_ and b_: the same arithmetic as the block expressions, at a
+    // fraction of their compile time (every distinct Eigen block shape is a new instantiation).
     A_.setZero();
     b_.setZero();
     for (std::size_t i = 0; i < 2; ++i) {
-      const auto o = static_cast<Eigen::Index>(7 * i);
+      const int o = 7 * static_cast<int>(i);
       const Vector7d qi = q_.segment<7>(o);
       const Vector7d qdi = qd_.segment<7>(o);
-      A_.block<7, 7>(o, o) = dynamics::mass_matrix(models_[i], data_[i], qi);
+      const Eigen::Matrix<double, 7, 7>& M = dynamics::mass_matrix(models_[i], data_[i], qi);
+      for (int r = 0; r < 7; ++r)
+        for (int c = 0; c < 7; ++c) A_(o + r, o + c) = M(r, c);
       Vector7d force = tau_.segment<7>(o) - dynamics::nonlinear_effects(models_[i], data_[i], qi, qdi);
-      force += kinematics_[i].J_twist_q.transpose() * disturbance_[i];
+      const Eigen::Matrix<double, 6, 7>& J = kinematics_[i].J_twist_q;
+      for (int r = 0; r < 7; ++r)
+        for (int k = 0; k < 6; ++k) force[r] += J(k, r) * disturbance_[i][k];
       if (friction_.model != dynamics::FrictionModel::none) {
         // τ_f(q̇⁺) ≈ τ_f(q̇) + τ_f'(q̇)(q̇⁺ − q̇): the slope goes to the left-hand side.
         const Vector7d slope = plant_detail::friction_slope(friction_, qdi);
         dynamics::add_friction_torque(friction_, qdi, -1.0, force);
-        force += slope.cwiseProduct(qdi);
-        A_.block<7, 7>(o, o).diagonal() += h * slope;
+        for (int r = 0; r < 7; ++r) {
+          force[r] += slope[r] * qdi[r];
+          A_(o + r, o + r) += h * slope[r];
+        }
       }
-      b_.segment<7>(o) = A_.block<7, 7>(o, o) * qdi + h * force;
+      for (int r = 0; r < 7; ++r) {
+        double momentum = 0.0;
+        for (int c = 0; c < 7; ++c) momentum += A_(o + r, o + c) * qdi[c];
+        b_[o + r] = momentum + h * force[r];
+      }
     }
     if (options_.with_plate) {
       Eigen::Matrix3d inertia_world;
       Vector6d force;
       plate_terms(inertia_world, force);
-      A_.block<3, 3>(14, 14) = options_.plate.mass * Eigen::Matrix3d::Identity();
-      A_.block<3, 3>(17, 17) = inertia_world;
-      Vector6d V;
-      V << plate_velocity_, plate_angular_velocity_;
-      b_.segment<6>(14) = A_.block<6, 6>(14, 14) * V + h * force;
+      const double m = options_.plate.mass;
+      for (int r = 0; r < 3; ++r) {
+        A_(14 + r, 14 + r) = m;
+        b_[14 + r] = m * plate_velocity_[r] + h * force[r];
+        double momentum = 0.0;
+        for (int c = 0; c < 3; ++c) {
+          A_(17 + r, 17 + c) = inertia_world(r, c);
+          momentum += inertia_world(r, c) * plate_angular_velocity_[c];
+        }
+        b_[17 + r] = momentum + h * force[3 + r];
+      }
       const Vector6d c = h * h * stiffness_ + h * damping_;  // h (h K + D), diagonal
       for (std::size_t i = 0; i < 2; ++i) {
         if (!grasp_active_[i]) continue;
-        const auto o = static_cast<Eigen::Index>(7 * i);
-        // G_i = [J_i at arm i, −A_i at the plate]; add Gᵀ C G and −h Gᵀ K s.
+        const int o = 7 * static_cast<int>(i);
+        // G_i = [J_i at arm i, −P_i at the plate] (P_i = plate_to_point_); A += Gᵀ C G and
+        // b −= h Gᵀ K s.
         const Eigen::Matrix<double, 6, 7>& J = kinematics_[i].J_twist_q;
         const Eigen::Matrix<double, 6, 6>& P = plate_to_point_[i];
-        const Eigen::Matrix<double, 6, 7> CJ = c.asDiagonal() * J;
-        const Eigen::Matrix<double, 6, 6> CP = c.asDiagonal() * P;
-        A_.block<7, 7>(o, o) += J.transpose() * CJ;
-        A_.block<6, 6>(14, 14) += P.transpose() * CP;
-        const Eigen::Matrix<double, 7, 6> cross = -J.transpose() * CP;
-        A_.block<7, 6>(o, 14) += cross;
-        A_.block<6, 7>(14, o) += cross.transpose();
         const Vector6d ks = h * stiffness_.cwiseProduct(grasp_deflection(static_cast<int>(i)));
-        b_.segment<7>(o) -= J.transpose() * ks;
-        b_.segment<6>(14) += P.transpose() * ks;
+        for (int r = 0; r < 7; ++r) {
+          for (int col = 0; col < 7; ++col) {
+            double x = 0.0;
+            for (int k = 0; k < 6; ++k) x += J(k, r) * c[k] * J(k, col);
+            A_(o + r, o + col) += x;
+          }
+          for (int col = 0; col < 6; ++col) {
+            double x = 0.0;
+            for (int k = 0; k < 6; ++k) x -= J(k, r) * c[k] * P(k, col);
+            A_(o + r, 14 + col) += x;
+            A_(14 + col, o + r) += x;
+          }
+          double y = 0.0;
+          for (int k = 0; k < 6; ++k) y += J(k, r) * ks[k];
+          b_[o + r] -= y;
+        }
+        for (int r = 0; r < 6; ++r) {
+          for (int col = 0; col < 6; ++col) {
+            double x = 0.0;
+            for (int k = 0; k < 6; ++k) x += P(k, r) * c[k] * P(k, col);
+            A_(14 + r, 14 + col) += x;
+          }
+          double y = 0.0;
+          for (int k = 0; k < 6; ++k) y += P(k, r) * ks[k];
+          b_[14 + r] += y;
+        }
       }
     } else {
-      A_.block<6, 6>(14, 14).setIdentity();  // no plate: its velocity stays 0
+      for (int r = 14; r < 20; ++r) A_(r, r) = 1.0;  // no plate: its velocity stays 0
     }
-    llt_.compute(A_);
-    if (llt_.info() != Eigen::Success) return false;
-    const Vector20 v = llt_.solve(b_);
-    if (!v.allFinite()) return false;
-    qd_ = v.head<14>();
-    plate_velocity_ = v.segment<3>(14);
-    plate_angular_velocity_ = v.segment<3>(17);
+    if (!dynamics::cholesky_factor(A_, factor_, factor_inverse_diagonal_)) return false;
+    dynamics::cholesky_solve_in_place(factor_, factor_inverse_diagonal_, b_);
+    if (!b_.allFinite()) return false;
+    qd_ = b_.head<14>();
+    plate_velocity_ = b_.segment<3>(14);
+    plate_angular_velocity_ = b_.segment<3>(17);
     return true;
   }
 
@@ -627,7 +666,11 @@ class RigidPlatePlant final : public Plant {
     }
     if (options_.with_plate) {
       plate_velocity_ += (h / options_.plate.mass) * plate_force.head<3>();
-      plate_angular_velocity_ += h * inertia_world.ldlt().solve(plate_force.tail<3>());
+      // I_world⁻¹ = R I_body⁻¹ Rᵀ with I_body diagonal.
+      const Eigen::Matrix3d R = plate_orientation_.toRotationMatrix();
+      plate_angular_velocity_ +=
+          h * (R * plate_inertia_body_.diagonal().cwiseInverse().asDiagonal() *
+               (R.transpose() * plate_force.tail<3>()));
     }
     return qd_.allFinite() && plate_velocity_.allFinite() && plate_angular_velocity_.allFinite();
   }
@@ -745,7 +788,8 @@ class RigidPlatePlant final : public Plant {
   std::array<Vector6d, 3> disturbance_{Vector6d::Zero(), Vector6d::Zero(), Vector6d::Zero()};
   Matrix20 A_;
   Vector20 b_;
-  Eigen::LLT<Matrix20> llt_;
+  Matrix20 factor_;
+  Vector20 factor_inverse_diagonal_;
 };
 
 }  // namespace conga::sim
