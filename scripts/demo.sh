@@ -1,7 +1,11 @@
 #!/usr/bin/env bash
-# Builds and runs conga's demo program (target `conga_demo`) in the `release` build tree.
-# It installs missing Debian packages first (CONGA_SKIP_DEPS=1 skips that) and runs the demo
-# from build/release, so any file it writes lands there; it prints where.
+# Builds and runs conga's main demo: experiment D of the paper, two simulated Pandas that lift a
+# plate 20 cm and keep it level under a push (examples/balance_plate). It installs missing Debian
+# packages first (CONGA_SKIP_DEPS=1 skips that), builds in build/release and writes the CSV log,
+# the JSON summary, the plots and the video into build/release/balance_plate/; it prints where.
+#
+#   ./scripts/demo.sh                 the plate demo (extra arguments go to balance_plate)
+#   ./scripts/demo.sh experiments     the four inverse-kinematics experiments (conga_demo)
 set -euo pipefail
 
 repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -17,15 +21,27 @@ fi
 
 cmake --preset "$preset" >/dev/null
 build_dir="$repo/build/$preset"
-# The top-level CMakeLists.txt writes the demo's path here when the target exists.
-path_file="$build_dir/conga_demo_path.txt"
-if [[ ! -f "$path_file" ]]; then
-  echo "demo.sh: this checkout has no conga_demo target yet (examples/ defines it)" >&2
-  exit 1
+
+if [[ "${1:-}" == experiments ]]; then
+  shift
+  path_file="$build_dir/conga_demo_path.txt"
+  cmake --build --preset "$preset" --target conga_demo --parallel "$jobs"
+  demo=$(<"$path_file")
+  cd "$build_dir"
+  echo "demo.sh: running $demo (in $build_dir)"
+  exec "$demo" "$@"
 fi
-cmake --build --preset "$preset" --target conga_demo --parallel "$jobs"
-demo=$(<"$path_file")
-cd "$build_dir"
-echo "demo.sh: running $demo (in $build_dir)"
+
+cmake --build --preset "$preset" --target balance_plate --parallel "$jobs"
+out="$build_dir/balance_plate"
+mkdir -p "$out"
+cd "$out"
+echo "demo.sh: running balance_plate (output in $out)"
 echo
-exec "$demo" "$@"
+status=0
+"$build_dir/examples/balance_plate/balance_plate" --csv run.csv --json run.json --plots plots \
+  --video run.mp4 "$@" || status=$?
+echo
+echo "demo.sh: the log is $out/run.csv, the summary $out/run.json,"
+echo "         the plots $out/plots/*.png and the video $out/run.mp4"
+exit "$status"

@@ -30,6 +30,8 @@ packages=(
   libbenchmark-dev  # Google Benchmark, the only place speed is measured
   liborocos-kdl-dev # Orocos KDL, a peer library timed beside ours in benchmarks
   time              # /usr/bin/time -v for scripts/measure_compile_time.sh
+  gnuplot-nox       # the plate demo's plots (balance_plate --plots), PNG through pngcairo
+  ffmpeg            # the plate demo's video (balance_plate --video); PNG frames without it
 )
 
 missing=()

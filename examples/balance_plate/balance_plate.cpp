@@ -8,6 +8,7 @@
 // Exit status: 0 the run completed and the claims hold, 1 a claim failed or the run aborted,
 // 2 bad arguments, 3 an output could not be written, 4 --realtime-check found an MPC tick over
 // its 10 ms budget.
+#include <cmath>
 #include <cstdio>
 #include <exception>
 #include <string>
@@ -89,8 +90,11 @@ int main(int argc, char** argv) {
   plant_options.noise_seed = o.seed;
   plant_options.position_noise_std = o.noise;
   plant_options.velocity_noise_std = 10.0 * o.noise;
+  plant_options.plate.mass = o.plate_mass;
   sim::RigidPlatePlant plant(plant_options, rig);
-  sim::PlateBalanceController controller(rig, q0);
+  sim::PlateBalanceParameters parameters;
+  parameters.plate_mass = o.plate_mass;
+  sim::PlateBalanceController controller(rig, q0, parameters);
   sim::PlateBalanceSettings settings;
   settings.duration = o.duration;
   settings.push = o.push;
@@ -127,22 +131,37 @@ int main(int argc, char** argv) {
       [&](double t, double ms) { ticks.push_back({t, ms}); });
 
   const sim::PlateBalanceMetrics& m = run.metrics;
+  // A claim is judged only when the run covered its phase (a short run may end before the hold).
+  const double hold_start = controller.parameters().lift_start +
+                            controller.parameters().lift_duration + settings.settle;
+  const bool judged_hold = run.simulated_seconds >= hold_start;
+  const bool judged_push = o.push && run.simulated_seconds >= o.push->start + o.push->duration + settings.recovery;
+  const auto figure = [](double v, const char* format) {
+    char text[64];
+    if (std::isfinite(v)) std::snprintf(text, sizeof text, format, v);
+    else std::snprintf(text, sizeof text, "n/a");
+    return std::string(text);
+  };
   std::printf("  run: %s (plant %s), %.2f s simulated, real-time factor %.1f\n", run.message,
               sim::to_string(run.status), run.simulated_seconds, run.timing.realtime_factor);
-  std::printf("  lift: %.1f mm (claim 200 ± 5)\n", 1e3 * m.lift_height_m);
+  std::printf("  lift: %s mm (claim 200 ± 5)\n", figure(1e3 * m.lift_height_m, "%.1f").c_str());
   std::printf("  hold: tilt ≤ %.4f° (claim ≤ 1°), grasp error ≤ %.3f mm / %.4f rad (claim ≤ 2 mm / 0.01 rad)\n",
               m.hold_max_tilt_deg, 1e3 * m.hold_max_grasp_error_m, m.hold_max_grasp_error_rad);
   if (o.push)
-    std::printf("  push: peak tilt %.3f° (claim ≤ 5°), 1 s later %.4f° (claim ≤ 1°), other arm moved %.3f rad\n",
-                m.push_max_tilt_deg, m.tilt_1s_after_push_deg, m.other_arm_motion_rad);
+    std::printf("  push: peak tilt %s° (claim ≤ 5°), 1 s later %s° (claim ≤ 1°), other arm moved %.3f rad\n",
+                figure(m.push_max_tilt_deg, "%.3f").c_str(), figure(m.tilt_1s_after_push_deg, "%.4f").c_str(),
+                m.other_arm_motion_rad);
   std::printf("  torque saturations: %ld steps; MPC: %ld ticks, %ld failed, solve mean %.3f ms, max %.3f ms\n",
               m.torque_limit_violations, m.mpc_ticks, m.mpc_failed_ticks, run.timing.mpc_mean_solve_ms,
               run.timing.mpc_max_solve_ms);
-  const bool claims = !run.aborted && std::abs(m.lift_height_m - 0.2) <= 0.005 && m.hold_max_tilt_deg <= 1.0 &&
-                      m.hold_max_grasp_error_m <= 2e-3 && m.hold_max_grasp_error_rad <= 0.01 &&
-                      (!o.push || (m.push_max_tilt_deg <= 5.0 && m.tilt_1s_after_push_deg <= 1.0)) &&
-                      m.torque_limit_violations == 0;
-  std::printf("  claims: %s\n", claims ? "hold" : "FAIL");
+  bool claims = !run.aborted && m.torque_limit_violations == 0;
+  if (judged_hold)
+    claims = claims && std::abs(m.lift_height_m - 0.2) <= 0.005 && m.hold_max_tilt_deg <= 1.0 &&
+             m.hold_max_grasp_error_m <= 2e-3 && m.hold_max_grasp_error_rad <= 0.01;
+  if (judged_push) claims = claims && m.push_max_tilt_deg <= 5.0 && m.tilt_1s_after_push_deg <= 1.0;
+  std::printf("  claims: %s%s\n", claims ? "hold" : "FAIL",
+              !judged_hold ? " (the run ended before the hold: lift and hold not judged)"
+              : o.push && !judged_push ? " (the run ended before the push was over: push not judged)" : "");
 
   int status = claims ? 0 : 1;
   try {
@@ -163,7 +182,7 @@ int main(int argc, char** argv) {
     }
     if (!o.video.empty()) {
 #if defined(CONGA_EXAMPLES_HAVE_RENDER)
-      const sim::PlateParameters plate;
+      const sim::PlateParameters& plate = plant_options.plate;
       const std::string where = balance_plate::write_video(
           o.video, rig, frames, Eigen::Vector3d(plate.length, plate.width, plate.thickness));
       std::printf("  wrote video %s (%zu frames)\n", where.c_str(), frames.size());

@@ -14,13 +14,14 @@ struct Options {
   std::optional<conga::sim::Disturbance> push;
   std::uint64_t seed = 1;
   double noise = 0.0;  // σ of the measured q [rad]; q̇ gets 10σ [rad/s]
+  double plate_mass = 1.0;  // [kg], the plant's and the controller's
   std::string json, csv, plots, video;
   bool realtime_check = false;
 };
 
 inline const char* usage() {
   return "usage: balance_plate [--duration S] [--push HAND FX FY FZ START LENGTH | --no-push]\n"
-         "                     [--seed N] [--noise STD] [--json PATH] [--csv PATH]\n"
+         "                     [--seed N] [--noise STD] [--plate-mass KG] [--json PATH] [--csv PATH]\n"
          "                     [--plots DIR] [--video PATH] [--realtime-check]\n"
          "  HAND is 1, 2 or plate; forces in N (world axes), START and LENGTH in s.\n"
          "  Default push: hand 1, (20, 0, 0) N at t = 3 s for 0.5 s.\n";
@@ -77,6 +78,9 @@ inline Options parse(int argc, char** argv) {
     } else if (opt == "--noise") {
       o.noise = number(next(), "--noise");
       if (o.noise < 0.0) throw std::invalid_argument("--noise must not be negative");
+    } else if (opt == "--plate-mass") {
+      o.plate_mass = number(next(), "--plate-mass");
+      if (!(o.plate_mass > 0.0)) throw std::invalid_argument("--plate-mass must be positive");
     } else if (opt == "--json") {
       o.json = path();
     } else if (opt == "--csv") {

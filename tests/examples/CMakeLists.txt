@@ -21,7 +21,7 @@ if(TARGET conga::render)
   set(have_render 1)
 endif()
 
-foreach(test reach_point reach_circle align_axes reach_plane demo)
+foreach(test reach_point reach_circle align_axes reach_plane demo balance_plate)
   set(program ${test})
   if(test STREQUAL "demo")
     set(program conga_demo)
