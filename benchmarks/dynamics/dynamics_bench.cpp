@@ -16,9 +16,11 @@
 #include <benchmark/benchmark.h>
 
 #include <Eigen/Cholesky>
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <random>
+#include <vector>
 
 #include "conga/dynamics.hpp"
 #include "conga/robots/franka_panda.hpp"
@@ -288,34 +290,46 @@ BENCHMARK(BM_conga_forward_crba<Eigen::Dynamic>)->Name("conga/forward_crba_dynam
 
 int main(int argc, char** argv) {
   using namespace conga_bench;
-  // Agreement before speed: every peer must compute the same numbers as conga.
+  // Agreement before speed: every peer must compute the same numbers as conga. The check below is
+  // the same code whichever peers were found; only the table of peers changes (a peer that was not
+  // built has no function), so a build without any peer still compiles and uses all of it.
+  struct Peer {
+    const char* name;
+    Results (*results)(const Vec7&, const Vec7&, const Vec7&, const Vec7&);  // null: not built
+    double worst = 0.0;
+  };
+  Peer peers[] = {
+#if defined(CONGA_HAVE_PINOCCHIO)
+      {"Pinocchio", &pinocchio_results},
+#else
+      {"Pinocchio", nullptr},
+#endif
+#if defined(CONGA_HAVE_KDL)
+      {"KDL", &kdl_results},
+#else
+      {"KDL", nullptr},
+#endif
+  };
   const auto& in = inputs();
-  double worst_pinocchio = 0, worst_kdl = 0;
   for (int k = 0; k < kInputs; ++k) {
     const Results ours = conga_results(in.q[k], in.v[k], in.a[k], in.tau[k]);
-#if defined(CONGA_HAVE_PINOCCHIO)
-    worst_pinocchio =
-        std::max(worst_pinocchio,
-                 worst_difference(pinocchio_results(in.q[k], in.v[k], in.a[k], in.tau[k]), ours));
-#endif
-#if defined(CONGA_HAVE_KDL)
-    worst_kdl = std::max(worst_kdl,
-                         worst_difference(kdl_results(in.q[k], in.v[k], in.a[k], in.tau[k]), ours));
-#endif
+    for (Peer& peer : peers)
+      if (peer.results != nullptr)
+        peer.worst = std::max(
+            peer.worst, worst_difference(peer.results(in.q[k], in.v[k], in.a[k], in.tau[k]), ours));
   }
-#if defined(CONGA_HAVE_PINOCCHIO)
-  std::printf(
-      "check: conga vs Pinocchio, worst difference %.3g (g, C q̇ + g, τ, M absolute; q̈ relative)\n",
-      worst_pinocchio);
-#else
-  std::printf("check: Pinocchio not found, not compared\n");
-#endif
-#if defined(CONGA_HAVE_KDL)
-  std::printf("check: conga vs KDL,       worst difference %.3g\n", worst_kdl);
-#else
-  std::printf("check: KDL not found, not compared\n");
-#endif
-  if (worst_pinocchio > 1e-9 || worst_kdl > 1e-9) {
+  bool agree = true;
+  for (const Peer& peer : peers) {
+    if (peer.results == nullptr) {
+      std::printf("check: %s not found, not compared\n", peer.name);
+      continue;
+    }
+    std::printf(
+        "check: conga vs %-9s worst difference %.3g (g, C q̇ + g, τ, M absolute; q̈ relative)\n",
+        peer.name, peer.worst);
+    agree = agree && peer.worst <= 1e-9;
+  }
+  if (!agree) {
     std::fprintf(stderr, "peers disagree with conga; refusing to time different computations\n");
     return 1;
   }

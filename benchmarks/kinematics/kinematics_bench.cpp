@@ -65,6 +65,20 @@ Eigen::Isometry3d link7_to_tcp() {
   return X;
 }
 
+/// The TCP pose as the plain product of the transforms above (URDF origin, then the joint's
+/// rotation about z, for each joint; then link7 → TCP). Every peer is built from these numbers,
+/// so peers_agree() checks conga against this product too, with or without any peer.
+Eigen::Matrix4d urdf_tcp_pose(const Eigen::Matrix<double, 7, 1>& q) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  for (int i = 0; i < 7; ++i) {
+    const Origin& o = kOrigins[i];
+    X.translate(Eigen::Vector3d(o.x, o.y, o.z));
+    X.rotate(Eigen::AngleAxisd(o.roll, Eigen::Vector3d::UnitX()));
+    X.rotate(Eigen::AngleAxisd(q[i], Eigen::Vector3d::UnitZ()));
+  }
+  return (X * link7_to_tcp()).matrix();
+}
+
 const std::array<Eigen::Matrix<double, 7, 1>, kConfigurations>& configurations() {
   static const auto configs = [] {
     const conga::Chain<double, 7> panda = conga::robots::franka_panda();
@@ -320,7 +334,7 @@ BENCHMARK(pinocchio_fk_geometric_jacobian);
 
 #endif
 
-/// The three libraries must agree before their times mean anything.
+/// The libraries must agree before their times mean anything.
 bool peers_agree() {
   const conga::Chain<double, 7> panda = conga::robots::franka_panda();
   bool ok = true;
@@ -329,8 +343,13 @@ bool peers_agree() {
     conga::Chain<double, 7>::GeometricJacobian J;
     const Eigen::Matrix4d X =
         conga::to_matrix(panda.end_effector(q, &J, conga::JacobianFrame::world_aligned));
-    (void)X;
-    (void)J;
+    {
+      const double e = (urdf_tcp_pose(q) - X).cwiseAbs().maxCoeff();
+      std::printf("kinematics_bench: URDF transforms vs conga, config %d: max difference %.2e\n", c,
+                  e);
+      ok = ok && e < 1e-12;
+    }
+    (void)J;  // compared with the peers' Jacobians below, when there are peers
 #if defined(CONGA_HAVE_KDL)
     {
       const KDL::Chain chain = make_kdl_panda();
