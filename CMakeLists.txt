@@ -77,8 +77,12 @@ write_basic_package_version_file(${PROJECT_BINARY_DIR}/congaConfigVersion.cmake
 install(FILES ${PROJECT_BINARY_DIR}/congaConfig.cmake ${PROJECT_BINARY_DIR}/congaConfigVersion.cmake
         DESTINATION ${CONGA_INSTALL_CMAKEDIR})
 
-if(CONGA_BUILD_TESTS)
+# The benchmarks register short smoke tests of their own (CONGA_BENCHMARK_SMOKE_TESTS), which
+# ctest also runs in a build without the test suite (CI's peers stage).
+if(CONGA_BUILD_TESTS OR CONGA_BUILD_BENCHMARKS)
   enable_testing()
+endif()
+if(CONGA_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 if(CONGA_BUILD_EXAMPLES)

@@ -2,13 +2,23 @@
 #
 # Module benchmarks live in benchmarks/<module>/CMakeLists.txt and use
 #
-#   conga_add_benchmark(<name> SOURCES <files...> [LIBS <targets...>] [DEFINITIONS <defs...>])
+#   conga_add_benchmark(<name> SOURCES <files...> [LIBS <targets...>] [DEFINITIONS <defs...>]
+#                       [PEERS <peers...>])
 #
 # Peer libraries, timed beside ours in the same program when they are found:
-#   conga_peer_kdl        Orocos KDL (Debian liborocos-kdl-dev)       defines CONGA_HAVE_KDL=1
-#   conga_peer_pinocchio  Pinocchio, header-only use (pip install pin) defines CONGA_HAVE_PINOCCHIO=1
-# Link them through LIBS only `if(TARGET conga_peer_...)`, and guard the peer code with
-# `#if defined(CONGA_HAVE_...)`, so that a machine without the peer still builds and runs ours.
+#   kdl        conga_peer_kdl        Orocos KDL (Debian liborocos-kdl-dev)        CONGA_HAVE_KDL=1
+#   pinocchio  conga_peer_pinocchio  Pinocchio, header-only use (pip install pin) CONGA_HAVE_PINOCCHIO=1
+# Name them with PEERS (never link conga_peer_* by hand): the benchmark then links those that were
+# found, gets the ctest label `peer` when it links at least one, and joins the target
+# `conga_peer_benchmarks`. Guard the peer code with `#if defined(CONGA_HAVE_...)` and keep
+# everything outside those blocks used in every configuration, so that a build without the peer
+# (a fresh machine, or CONGA_BENCHMARK_PEERS=OFF) is just as warning-free; CI builds both.
+#
+# CONGA_BENCHMARK_PEERS=OFF looks for no peer at all: the build is then exactly the one of a
+# machine where none is installed, whatever this machine has (CI's werror stage). A new peer
+# (MuJoCo, a Python binding, ...) is looked up in peers.cmake (read only when the option is ON), as
+# an INTERFACE target conga_peer_<name> registered with conga_benchmark_peer_found(<name>), and
+# added to CONGA_BENCHMARK_KNOWN_PEERS.
 find_package(benchmark QUIET)
 if(NOT benchmark_FOUND)
   message(STATUS "conga: Google Benchmark not found (Debian: libbenchmark-dev), benchmarks are skipped")
@@ -18,107 +28,65 @@ endif()
 option(CONGA_BENCHMARK_SMOKE_TESTS
        "Register every benchmark as a ctest that runs each case briefly (catches crashes, not speed)"
        ON)
+option(CONGA_BENCHMARK_PEERS
+       "Look for the peer libraries (KDL, Pinocchio) that benchmarks time beside conga; OFF builds what a machine without any of them builds"
+       ON)
+
+set(CONGA_BENCHMARK_KNOWN_PEERS kdl pinocchio)
+set_property(GLOBAL PROPERTY CONGA_BENCHMARK_PEERS_FOUND "")
+set_property(GLOBAL PROPERTY CONGA_PEER_BENCHMARKS "")
+function(conga_benchmark_peer_found peer)
+  set_property(GLOBAL APPEND PROPERTY CONGA_BENCHMARK_PEERS_FOUND ${peer})
+endfunction()
 
 function(conga_add_benchmark name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;DEFINITIONS" ${ARGN})
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;DEFINITIONS;PEERS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE conga::conga benchmark::benchmark ${ARG_LIBS})
   target_compile_definitions(${name} PRIVATE ${ARG_DEFINITIONS})
   conga_target_warnings(${name})
-  if(CONGA_BUILD_TESTS AND CONGA_BENCHMARK_SMOKE_TESTS)
+  set(linked_peers "")
+  foreach(peer IN LISTS ARG_PEERS)
+    if(NOT peer IN_LIST CONGA_BENCHMARK_KNOWN_PEERS)
+      message(FATAL_ERROR "conga_add_benchmark(${name}): unknown peer '${peer}' "
+                          "(known: ${CONGA_BENCHMARK_KNOWN_PEERS})")
+    endif()
+    if(TARGET conga_peer_${peer})
+      target_link_libraries(${name} PRIVATE conga_peer_${peer})
+      list(APPEND linked_peers ${peer})
+    endif()
+  endforeach()
+  set(labels benchmark)
+  if(linked_peers)
+    list(APPEND labels peer)
+    set_property(GLOBAL APPEND PROPERTY CONGA_PEER_BENCHMARKS ${name})
+  endif()
+  if(CONGA_BENCHMARK_SMOKE_TESTS)
     # One very short repetition of every case: proves the program runs, measures nothing.
     add_test(NAME benchmark_smoke.${name} COMMAND ${name} --benchmark_min_time=0.001)
-    set_tests_properties(benchmark_smoke.${name} PROPERTIES LABELS benchmark TIMEOUT 300)
+    set_tests_properties(benchmark_smoke.${name} PROPERTIES LABELS "${labels}" TIMEOUT 300)
   endif()
 endfunction()
 
-# ---- Orocos KDL ------------------------------------------------------------------------------
-# Debian's orocos_kdl-config.cmake defines no imported target, only orocos_kdl_LIBRARIES
-# ("orocos-kdl") and orocos_kdl_INCLUDE_DIRS, so the peer target is built from the library file.
-find_package(orocos_kdl QUIET)
-if(orocos_kdl_FOUND)
-  find_library(CONGA_KDL_LIBRARY NAMES orocos-kdl HINTS ${orocos_kdl_DIR}/../..)
-  find_path(CONGA_KDL_INCLUDE_DIR kdl/chain.hpp HINTS ${orocos_kdl_DIR}/../../../../include)
-endif()
-if(orocos_kdl_FOUND AND CONGA_KDL_LIBRARY AND CONGA_KDL_INCLUDE_DIR)
-  add_library(conga_peer_kdl INTERFACE)
-  target_include_directories(conga_peer_kdl SYSTEM INTERFACE ${CONGA_KDL_INCLUDE_DIR})
-  target_link_libraries(conga_peer_kdl INTERFACE ${CONGA_KDL_LIBRARY} Eigen3::Eigen)
-  target_compile_definitions(conga_peer_kdl INTERFACE CONGA_HAVE_KDL=1)
-  message(STATUS "conga: benchmark peer Orocos KDL ${orocos_kdl_VERSION} (${CONGA_KDL_LIBRARY})")
-else()
-  message(STATUS "conga: benchmark peer Orocos KDL not found (Debian: liborocos-kdl-dev), skipped")
-endif()
-
-# ---- Pinocchio -------------------------------------------------------------------------------
-# `pip install pin` ships Pinocchio inside a "cmeel" prefix in site-packages, together with its own
-# Boost 1.90, urdfdom 6, coal, zlib and tinyxml2. We do NOT call find_package(pinocchio) on it:
-# its config would find_dependency(urdfdom) and mix urdfdom 6 with Debian's urdfdom 3 that
-# conga::urdf links (same symbol names, different ABI), and it would leave the cmeel prefix in
-# cached *_DIR variables that later configures of conga's own components would pick up.
-# Instead we use Pinocchio header-only, compiled with our flags (a fair comparison): an include
-# directory that exposes only <pinocchio/...> and <boost/...> from the prefix (not its zlib.h or
-# tinyxml2.h), plus the Boost.MPL limits Pinocchio's own CMake export sets. Its URDF parser is
-# therefore not available: build the peer's model with pinocchio::Model::addJoint and
-# appendBodyToJoint from the same numbers as ours.
-# The prefix is found from the python3 on PATH, or given with -DCONGA_CMEEL_PREFIX=<dir>.
-set(CONGA_CMEEL_PREFIX "" CACHE PATH "cmeel prefix holding Pinocchio (empty: ask python3)")
-set(cmeel_prefix "${CONGA_CMEEL_PREFIX}")
-if(NOT cmeel_prefix)
-  find_program(CONGA_PYTHON3 NAMES python3)
-  if(CONGA_PYTHON3)
-    execute_process(
-        COMMAND ${CONGA_PYTHON3} -c
-            "import cmeel, pathlib; print(pathlib.Path(cmeel.__path__[0]).parent / 'cmeel.prefix')"
-        OUTPUT_VARIABLE cmeel_prefix OUTPUT_STRIP_TRAILING_WHITESPACE
-        ERROR_QUIET RESULT_VARIABLE cmeel_result TIMEOUT 30)
-    if(NOT cmeel_result EQUAL 0)
-      set(cmeel_prefix "")
-    endif()
+# Leaves <name> out of `conga_peer_benchmarks` (and its smoke test out of the label `peer`) when
+# another peer benchmark compiles the same peer code, so that CI's peers stage builds it once.
+function(conga_benchmark_peer_code_built_by name other)
+  get_property(peer_benchmarks GLOBAL PROPERTY CONGA_PEER_BENCHMARKS)
+  if(NOT name IN_LIST peer_benchmarks OR NOT other IN_LIST peer_benchmarks)
+    return()
   endif()
-endif()
-if(NOT cmeel_prefix)
-  file(GLOB cmeel_candidates
-       $ENV{HOME}/.pyenv/versions/*/lib/python3*/site-packages/cmeel.prefix
-       $ENV{HOME}/.local/lib/python3*/site-packages/cmeel.prefix
-       /usr/local/lib/python3*/dist-packages/cmeel.prefix
-       /usr/local/lib/python3*/site-packages/cmeel.prefix)
-  foreach(candidate IN LISTS cmeel_candidates)
-    if(EXISTS ${candidate}/include/pinocchio/algorithm/rnea.hpp)
-      set(cmeel_prefix ${candidate})
-      break()
-    endif()
-  endforeach()
-endif()
+  list(REMOVE_ITEM peer_benchmarks ${name})
+  set_property(GLOBAL PROPERTY CONGA_PEER_BENCHMARKS ${peer_benchmarks})
+  if(TEST benchmark_smoke.${name})
+    set_tests_properties(benchmark_smoke.${name} PROPERTIES LABELS benchmark)
+  endif()
+endfunction()
 
-set(pinocchio_version "")
-if(cmeel_prefix AND EXISTS ${cmeel_prefix}/include/pinocchio/algorithm/rnea.hpp
-   AND EXISTS ${cmeel_prefix}/include/boost/version.hpp)
-  file(STRINGS ${cmeel_prefix}/include/pinocchio/config.hpp pinocchio_version_line
-       REGEX "define PINOCCHIO_VERSION \"")
-  string(REGEX REPLACE ".*\"([^\"]*)\".*" "\\1" pinocchio_version "${pinocchio_version_line}")
-endif()
-if(pinocchio_version)
-  set(peer_include ${CMAKE_CURRENT_BINARY_DIR}/peers/pinocchio/include)
-  file(MAKE_DIRECTORY ${peer_include})
-  foreach(dir pinocchio boost)
-    file(CREATE_LINK ${cmeel_prefix}/include/${dir} ${peer_include}/${dir} SYMBOLIC)
-  endforeach()
-  add_library(conga_peer_pinocchio INTERFACE)
-  # Pinocchio 4 moved <pinocchio/multibody/model.hpp> and friends under include/pinocchio/deprecated
-  # (new code includes <pinocchio/multibody.hpp>); its own export lists both roots, so do we.
-  target_include_directories(conga_peer_pinocchio SYSTEM INTERFACE
-      ${peer_include} ${peer_include}/pinocchio/deprecated)
-  target_link_libraries(conga_peer_pinocchio INTERFACE Eigen3::Eigen)
-  target_compile_definitions(conga_peer_pinocchio INTERFACE
-      CONGA_HAVE_PINOCCHIO=1
-      BOOST_MPL_LIMIT_LIST_SIZE=30
-      BOOST_MPL_LIMIT_VECTOR_SIZE=30
-      BOOST_MPL_CFG_NO_PREPROCESSED_HEADERS
-      BOOST_FUSION_INVOKE_MAX_ARITY=12)
-  message(STATUS "conga: benchmark peer Pinocchio ${pinocchio_version} (header-only, ${cmeel_prefix})")
+if(NOT CONGA_BENCHMARK_PEERS)
+  message(STATUS "conga: CONGA_BENCHMARK_PEERS is OFF, no benchmark peer is looked for "
+                 "(${CONGA_BENCHMARK_KNOWN_PEERS})")
 else()
-  message(STATUS "conga: benchmark peer Pinocchio not found (pip install pin), skipped")
+  include(${CMAKE_CURRENT_SOURCE_DIR}/peers.cmake)
 endif()
 
 # ---- the benchmarks --------------------------------------------------------------------------
@@ -131,3 +99,22 @@ conga_target_warnings(compile_time_motor_compose)
 foreach(module algebra kinematics dynamics cdts optim render)
   add_subdirectory(${module})
 endforeach()
+
+# ---- what the peers changed ------------------------------------------------------------------
+# `conga_peer_benchmarks` builds only the programs that link a peer (CI's peers stage), and
+# conga_benchmark_peers.txt says which peers were found and which programs that target builds.
+get_property(peers_found GLOBAL PROPERTY CONGA_BENCHMARK_PEERS_FOUND)
+get_property(peer_benchmarks GLOBAL PROPERTY CONGA_PEER_BENCHMARKS)
+add_custom_target(conga_peer_benchmarks)
+if(peer_benchmarks)
+  add_dependencies(conga_peer_benchmarks ${peer_benchmarks})
+endif()
+string(REPLACE ";" " " peers_found_text "${peers_found}")
+string(REPLACE ";" " " peer_benchmarks_text "${peer_benchmarks}")
+file(WRITE ${PROJECT_BINARY_DIR}/conga_benchmark_peers.txt
+     "peers_searched=${CONGA_BENCHMARK_PEERS}\n"
+     "peers_found=${peers_found_text}\n"
+     "peer_benchmarks=${peer_benchmarks_text}\n")
+if(peer_benchmarks)
+  message(STATUS "conga: target conga_peer_benchmarks builds ${peer_benchmarks_text}")
+endif()

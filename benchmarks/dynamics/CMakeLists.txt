@@ -16,10 +16,13 @@ if(TARGET conga_peer_pinocchio)
 endif()
 conga_add_benchmark(dynamics_bench
     SOURCES dynamics_bench.cpp ${dynamics_bench_pinocchio}
-    LIBS $<TARGET_NAME_IF_EXISTS:conga_peer_pinocchio>)
+    PEERS pinocchio)
 if(TARGET conga_peer_kdl)
   conga_add_benchmark(dynamics_bench_portable
       SOURCES dynamics_bench.cpp dynamics_bench_kdl.cpp ${dynamics_bench_pinocchio}
-      LIBS conga_peer_kdl $<TARGET_NAME_IF_EXISTS:conga_peer_pinocchio>)
+      PEERS kdl pinocchio)
   target_compile_options(dynamics_bench_portable PRIVATE -march=x86-64-v2)
+  # CI's peers stage builds the portable program only: it compiles the same Pinocchio translation
+  # unit (only -march differs), whose ~2 min of CPU is the stage's largest cost, and KDL's besides.
+  conga_benchmark_peer_code_built_by(dynamics_bench dynamics_bench_portable)
 endif()

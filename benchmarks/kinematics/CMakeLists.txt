@@ -1,13 +1,6 @@
 # Forward kinematics and Jacobians of the Panda: conga beside Orocos KDL and Pinocchio (when
 # found), in one program so that the numbers share a run.
-set(kinematics_peers "")
-if(TARGET conga_peer_kdl)
-  list(APPEND kinematics_peers conga_peer_kdl)
-endif()
-if(TARGET conga_peer_pinocchio)
-  list(APPEND kinematics_peers conga_peer_pinocchio)
-endif()
-conga_add_benchmark(kinematics_bench SOURCES kinematics_bench.cpp LIBS ${kinematics_peers})
+conga_add_benchmark(kinematics_bench SOURCES kinematics_bench.cpp PEERS kdl pinocchio)
 
 # The compile-time translation unit (timed by scripts/measure_compile_time.sh); built here so it
 # keeps compiling warnings-clean.
