@@ -226,7 +226,8 @@ TEST(RigidPlatePlant, MeasurementNoiseIsSeededAndDeterministic) {
   RigidPlatePlant a(o), b(o);
   o.noise_seed = 43;
   RigidPlatePlant c(o);
-  for (RigidPlatePlant* p : {&a, &b, &c}) ASSERT_EQ(p->reset(home(), DualVector::Zero()), PlantStatus::ok);
+  for (RigidPlatePlant* p : {&a, &b, &c})
+    ASSERT_EQ(p->reset(home(), DualVector::Zero()), PlantStatus::ok);
   HoldController ca(a, 100.0, 10.0), cb(b, 100.0, 10.0), cc(c, 100.0, 10.0);
   double sum = 0.0, sum2 = 0.0;
   int n = 0;
@@ -300,9 +301,9 @@ TEST(RigidPlatePlant, ADisturbanceActsExactlyInItsWindow) {
   EXPECT_GT(free_pushed.hand_pose(1).position.z() - free_ref.hand_pose(1).position.z(), 1e-3);
   EXPECT_LT((free_pushed.hand_pose(0).position - free_ref.hand_pose(0).position).norm(), 1e-12);
   pushed.clear_disturbances();
-  EXPECT_THROW(pushed.add_disturbance(Disturbance{DisturbanceTarget::plate, 0.0, -1.0,
-                                                  Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()}),
-               std::invalid_argument);
+  const Disturbance negative{DisturbanceTarget::plate, 0.0, -1.0, Eigen::Vector3d::Zero(),
+                             Eigen::Vector3d::Zero()};
+  EXPECT_THROW(pushed.add_disturbance(negative), std::invalid_argument);
 }
 
 TEST(RigidPlatePlant, ANonFiniteTorqueIsRefusedAndLeavesTheStateAlone) {
@@ -380,8 +381,8 @@ TEST(RigidPlatePlant, AMegaNewtonPushIsReportedAndNothingTurnsNaN) {
 
 TEST(RigidPlatePlant, AMegaNewtonPushOnAHandIsReported) {
   RigidPlatePlant plant;
-  plant.add_disturbance(
-      {DisturbanceTarget::hand1, 0.0, 0.01, Eigen::Vector3d(0.0, 0.0, 1e6), Eigen::Vector3d::Zero()});
+  plant.add_disturbance({DisturbanceTarget::hand1, 0.0, 0.01, Eigen::Vector3d(0.0, 0.0, 1e6),
+                         Eigen::Vector3d::Zero()});
   ASSERT_EQ(plant.reset(home(), DualVector::Zero()), PlantStatus::ok);
   HoldController ctl(plant, 100.0, 10.0);
   PlantStatus s = PlantStatus::ok;
@@ -506,10 +507,9 @@ TEST(RigidPlatePlant, PlateLoadWrenchesBalanceTheWeight) {
   const std::array<Vector6d, 2> w = plate_load_wrenches(center, 2.0, g, hands, GraspParameters{});
   // The plate feels −w_i at hand i: its weight and those forces are in equilibrium.
   Eigen::Vector3d force = 2.0 * g, moment = Eigen::Vector3d::Zero();
-  for (int i = 0; i < 2; ++i) {
-    force -= w[static_cast<std::size_t>(i)].head<3>();
-    moment -= w[static_cast<std::size_t>(i)].tail<3>() +
-              (hands[static_cast<std::size_t>(i)] - center).cross(w[static_cast<std::size_t>(i)].head<3>());
+  for (std::size_t i = 0; i < 2; ++i) {
+    force -= w[i].head<3>();
+    moment -= w[i].tail<3>() + (hands[i] - center).cross(w[i].head<3>());
   }
   EXPECT_LT(force.norm(), 1e-9);
   EXPECT_LT(moment.norm(), 1e-9);

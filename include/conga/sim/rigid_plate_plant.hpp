@@ -58,7 +58,8 @@ struct PlateParameters {
   double thickness = 0.01;
   double mass = 1.0;
 
-  /// Inertia about the centre of mass in plate axes [kg·m²]: m/12 · diag(w² + t², l² + t², l² + w²).
+  /// Inertia about the centre of mass in plate axes [kg·m²]:
+  /// m/12 · diag(w² + t², l² + t², l² + w²).
   [[nodiscard]] Eigen::Matrix3d inertia() const {
     const double k = mass / 12.0;
     return Eigen::Vector3d(k * (width * width + thickness * thickness),
@@ -514,7 +515,8 @@ class RigidPlatePlant final : public Plant {
     plate_angular_velocity_.setZero();
     for (std::size_t i = 0; i < 2; ++i) {
       grasp_offset_position_[i] = R.transpose() * (hand_position_[i] - plate_position_);
-      grasp_offset_orientation_[i] = (plate_orientation_.conjugate() * hand_orientation_[i]).normalized();
+      grasp_offset_orientation_[i] =
+          (plate_orientation_.conjugate() * hand_orientation_[i]).normalized();
     }
     update_grasp_deflections();
   }
@@ -524,7 +526,8 @@ class RigidPlatePlant final : public Plant {
     for (auto& w : disturbance_) w.setZero();
     const auto k = static_cast<long long>(step_count_);
     for (const Scheduled& d : disturbances_)
-      if (k >= d.first_step && k < d.end_step) disturbance_[static_cast<std::size_t>(d.target)] += d.wrench;
+      if (k >= d.first_step && k < d.end_step)
+        disturbance_[static_cast<std::size_t>(d.target)] += d.wrench;
   }
 
   /// Relative twist ξ_i = J_i q̇_i − A_i V_P of grasp i at the current state.
@@ -557,7 +560,8 @@ class RigidPlatePlant final : public Plant {
       const Eigen::Matrix<double, 7, 7>& M = dynamics::mass_matrix(models_[i], data_[i], qi);
       for (int r = 0; r < 7; ++r)
         for (int c = 0; c < 7; ++c) A_(o + r, o + c) = M(r, c);
-      Vector7d force = tau_.segment<7>(o) - dynamics::nonlinear_effects(models_[i], data_[i], qi, qdi);
+      Vector7d force =
+          tau_.segment<7>(o) - dynamics::nonlinear_effects(models_[i], data_[i], qi, qdi);
       const Eigen::Matrix<double, 6, 7>& J = kinematics_[i].J_twist_q;
       for (int r = 0; r < 7; ++r)
         for (int k = 0; k < 6; ++k) force[r] += J(k, r) * disturbance_[i][k];
@@ -649,7 +653,8 @@ class RigidPlatePlant final : public Plant {
     Eigen::Matrix3d inertia_world = Eigen::Matrix3d::Identity();
     if (options_.with_plate) {
       plate_terms(inertia_world, plate_force);
-      for (std::size_t i = 0; i < 2; ++i) plate_force -= plate_to_point_[i].transpose() * on_hand[i];
+      for (std::size_t i = 0; i < 2; ++i)
+        plate_force -= plate_to_point_[i].transpose() * on_hand[i];
     }
     for (std::size_t i = 0; i < 2; ++i) {
       const auto o = static_cast<Eigen::Index>(7 * i);
@@ -715,7 +720,8 @@ class RigidPlatePlant final : public Plant {
     measured_q_ = q_;
     measured_qd_ = qd_;
     if (options_.position_noise_std > 0.0)
-      for (int j = 0; j < dual_arm_dof; ++j) measured_q_[j] += options_.position_noise_std * noise_.next();
+      for (int j = 0; j < dual_arm_dof; ++j)
+        measured_q_[j] += options_.position_noise_std * noise_.next();
     if (options_.velocity_noise_std > 0.0)
       for (int j = 0; j < dual_arm_dof; ++j)
         measured_qd_[j] += options_.velocity_noise_std * noise_.next();
@@ -780,8 +786,8 @@ class RigidPlatePlant final : public Plant {
   std::array<Eigen::Vector3d, 2> grasp_translation_{Eigen::Vector3d::Zero(),
                                                     Eigen::Vector3d::Zero()};
   std::array<Eigen::Vector3d, 2> grasp_rotation_{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
-  std::array<Eigen::Matrix<double, 6, 6>, 2> plate_to_point_{Eigen::Matrix<double, 6, 6>::Identity(),
-                                                             Eigen::Matrix<double, 6, 6>::Identity()};
+  std::array<Eigen::Matrix<double, 6, 6>, 2> plate_to_point_{
+      Eigen::Matrix<double, 6, 6>::Identity(), Eigen::Matrix<double, 6, 6>::Identity()};
 
   // disturbances and step scratch
   std::vector<Scheduled> disturbances_;
