@@ -24,8 +24,10 @@ class BoxQp {
 
   explicit BoxQp(int size = NU == Eigen::Dynamic ? 0 : NU) { resize(size); }
 
-  void resize(int size) {
+  /// `gain_columns`: the most columns gains() will be given (n_x for iLQR).
+  void resize(int size, int gain_columns = 0) {
     factor_.resize(size, size);
+    gain_work_.resize(std::max(gain_columns, 2 * size), size);
     free_.resize(size);
     gradient_.resize(size);
     direction_.resize(size);
@@ -105,12 +107,23 @@ class BoxQp {
   void gains(const Eigen::MatrixBase<B>& b, Eigen::MatrixBase<K>& k) const {
     K& out = k.derived();
     out.setZero();
-    const Eigen::Index m = b.cols();
-    for (Eigen::Index c = 0; c < m; ++c) {
-      for (int f = 0; f < free_count_; ++f) work_[f] = -b(free_[f], c);
-      solve_free(work_);
-      for (int f = 0; f < free_count_; ++f) out(free_[f], c) = work_[f];
+    const int m = free_count_;
+    if (m == 0) return;
+    // All of B's columns at once: W = −B_Fᵀ (one column per free row, contiguous), then both
+    // triangular solves as column operations on W, which vectorise along B's columns. (Solving
+    // one column of B at a time is a chain of dependent scalar operations: latency-bound.)
+    if (gain_work_.rows() < b.cols()) gain_work_.resize(b.cols(), free_.size());  // unsized only
+    auto W = gain_work_.topLeftCorner(b.cols(), m);
+    for (int f = 0; f < m; ++f) W.col(f) = -b.row(free_[f]).transpose();
+    for (int i = 0; i < m; ++i) {
+      for (int p = 0; p < i; ++p) W.col(i) -= factor_(i, p) * W.col(p);
+      W.col(i) *= 1.0 / factor_(i, i);
     }
+    for (int i = m - 1; i >= 0; --i) {
+      for (int p = i + 1; p < m; ++p) W.col(i) -= factor_(p, i) * W.col(p);
+      W.col(i) *= 1.0 / factor_(i, i);
+    }
+    for (int f = 0; f < m; ++f) out.row(free_[f]) = W.col(f).transpose();
   }
 
   [[nodiscard]] int free_count() const noexcept { return free_count_; }
@@ -174,6 +187,7 @@ class BoxQp {
   Eigen::Matrix<int, NU, 1> free_;
   Vector gradient_, direction_, candidate_;
   mutable Vector work_;
+  mutable Eigen::Matrix<double, Eigen::Dynamic, NU> gain_work_;  ///< gains(): −B_Fᵀ, then K_Fᵀ
   int free_count_ = 0;
   int iterations_ = 0;
 };

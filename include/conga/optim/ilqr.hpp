@@ -113,7 +113,7 @@ class IlqrSolver {
     gradient_u_.resize(nu);
     lower_delta_.resize(nu);
     upper_delta_.resize(nu);
-    box_qp_.resize(nu);
+    box_qp_.resize(nu, nx);
     has_solution_ = false;
   }
 
@@ -330,9 +330,10 @@ bool IlqrSolver<NQ, NX, NU>::node_cost(const Model& model, int k, const State& x
     value += 0.5 * r.squaredNorm();
     if (derivatives) {
       const auto J = Jq_.topRows(row);
-      if (!J.allFinite()) return false;
       lx->head(nq_).noalias() += J.transpose() * r;
-      lxx->topLeftCorner(nq_, nq_).noalias() += J.transpose() * J;
+      // JᵀJ's lower triangle only (half the work); a non-finite entry of J shows on its diagonal.
+      lxx->topLeftCorner(nq_, nq_).template selfadjointView<Eigen::Lower>().rankUpdate(J.transpose());
+      if (!lxx->diagonal().head(nq_).allFinite()) return false;
     }
   }
   // State terms.
@@ -360,11 +361,14 @@ bool IlqrSolver<NQ, NX, NU>::node_cost(const Model& model, int k, const State& x
     value += 0.5 * r.squaredNorm();
     if (derivatives) {
       const auto J = Jx_.topRows(row);
-      if (!J.allFinite()) return false;
       lx->noalias() += J.transpose() * r;
-      lxx->noalias() += J.transpose() * J;
+      lxx->template selfadjointView<Eigen::Lower>().rankUpdate(J.transpose());
+      if (!lxx->diagonal().allFinite()) return false;
     }
   }
+  if (derivatives)  // mirror the lower triangle the rank updates wrote
+    for (Eigen::Index j = 1; j < nx_; ++j)
+      for (Eigen::Index i = 0; i < j; ++i) (*lxx)(i, j) = (*lxx)(j, i);
   if (u != nullptr) value += 0.5 * model.control_weight().dot(u->cwiseAbs2());
   if (plain_cost != nullptr) *plain_cost += value;
 
@@ -584,11 +588,11 @@ bool IlqrSolver<NQ, NX, NU>::backward_pass(const Model& model) {
     Vx_ = Qx_;
     Vx_.noalias() += K.transpose() * Qu_;
     Vx_.noalias() += Qux_.transpose() * kff;
-    work_ux_ = Qux_;
+    // Qxx + KᵀQuuK + KᵀQux + QuxᵀK = Qxx + sym(Kᵀ(Quu K + 2 Qux)): one n_x × n_u × n_x product.
+    work_ux_ = 2.0 * Qux_;
     work_ux_.noalias() += Quu_ * K;
     Vxx_ = Qxx_;
     Vxx_.noalias() += K.transpose() * work_ux_;
-    Vxx_.noalias() += Qux_.transpose() * K;
     Vxx_ = 0.5 * (Vxx_ + Vxx_.transpose()).eval();
     if (!Vx_.allFinite() || !Vxx_.allFinite()) return false;
   }
@@ -701,6 +705,9 @@ void IlqrSolver<NQ, NX, NU>::solve(const Model& model, const State& x0, IlqrSumm
   summary.status = IlqrStatus::max_iterations;
   summary.message = "iteration limit";
   while (true) {
+    // The budget is spent: the returned trajectory needs no further linearisation (its
+    // gradient is reported from the one before the last step).
+    if (summary.iterations >= o.max_iterations && summary.iterations > 0) break;
     if (!linearize(model)) {
       summary.status = IlqrStatus::numerical_failure;
       summary.message = "a derivative was not finite at the current trajectory";

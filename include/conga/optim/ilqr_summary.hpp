@@ -53,7 +53,10 @@ struct IlqrSummary {
   double initial_cost = std::numeric_limits<double>::quiet_NaN();
   /// Cost of eq. 26 at the returned trajectory (without the augmented-Lagrangian terms).
   double final_cost = std::numeric_limits<double>::quiet_NaN();
-  double gradient_norm = std::numeric_limits<double>::quiet_NaN();  ///< projected, ∞-norm
+  /// Projected ∞-norm of ∂J/∂u at the last linearisation: the returned trajectory, except when
+  /// the iteration budget ends the solve (then the one before the last step; MPC ticks skip the
+  /// extra linearisation).
+  double gradient_norm = std::numeric_limits<double>::quiet_NaN();
   double constraint_violation = 0.0;  ///< worst equality |c| or limit excess (∞-norm)
   double expected_decrease = 0.0;     ///< predicted by the last backward pass, full step
   double last_step = 0.0;             ///< α of the last accepted step
