@@ -16,3 +16,12 @@ gtest_discover_tests(sim_rigid_plate_plant_long_test DISCOVERY_TIMEOUT 60
 
 # Experiment D in closed loop (controller, MPC, plant).
 conga_add_test(sim_plate_balance_run_test SOURCES plate_balance_run_test.cpp)
+conga_add_test(sim_plate_balance_allocation_test SOURCES plate_balance_allocation_test.cpp)
+
+# An hour of random pushes (CONGA_SOAK_SECONDS overrides), labelled `long` like the 10 s hold.
+add_executable(sim_plate_balance_soak_test plate_balance_soak_test.cpp)
+target_link_libraries(sim_plate_balance_soak_test PRIVATE conga::conga GTest::gtest_main)
+target_include_directories(sim_plate_balance_soak_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+conga_target_warnings(sim_plate_balance_soak_test)
+gtest_discover_tests(sim_plate_balance_soak_test DISCOVERY_TIMEOUT 60
+                     PROPERTIES TIMEOUT 3600 LABELS long)

@@ -18,6 +18,7 @@
 #include <functional>
 #include <numbers>
 #include <optional>
+#include <vector>
 
 #include "conga/sim/plant.hpp"
 #include "conga/sim/plate_balance_controller.hpp"
@@ -27,6 +28,8 @@ namespace conga::sim {
 struct PlateBalanceSettings {
   double duration = 6.0;              ///< simulated seconds
   std::optional<Disturbance> push;    ///< none: an undisturbed run
+  /// Further disturbances (a soak's random pushes), applied but not measured as "the push".
+  std::vector<Disturbance> other_disturbances;
   double settle = 0.5;                ///< after the lift, before "hold" counts [s]
   double recovery = 1.0;              ///< after the push, still counted as "push" [s]
   /// Stop (status not ok) when the tilt exceeds this [deg]: the plate is as good as dropped.
@@ -95,6 +98,7 @@ inline PlateBalanceRun run_plate_balance(
   PlateBalanceRun run;
   plant.clear_disturbances();
   if (settings.push) plant.add_disturbance(*settings.push);
+  for (const Disturbance& d : settings.other_disturbances) plant.add_disturbance(d);
   run.status = plant.reset(q_start, DualVector::Zero());
   if (run.status != PlantStatus::ok) {
     run.aborted = true;
