@@ -1,5 +1,7 @@
 #pragma once
 // Command line of balance_plate (see balance_plate.cpp for what each option does).
+#include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <optional>
 #include <stdexcept>
@@ -55,7 +57,10 @@ inline Options parse(int argc, char** argv) {
       if (p.empty()) throw std::invalid_argument(opt + " needs a non-empty path");
       return p;
     };
-    if (opt == "--duration") {
+    if (opt == "--help" || opt == "-h") {
+      std::fputs(usage(), stdout);
+      std::exit(0);
+    } else if (opt == "--duration") {
       o.duration = number(next(), "--duration");
       if (!(o.duration > 0.0) || o.duration > 3600.0)
         throw std::invalid_argument("--duration must be in (0, 3600] s");
