@@ -96,7 +96,7 @@ add_executable(compile_time_motor_compose compile_time/motor_compose.cpp)
 target_link_libraries(compile_time_motor_compose PRIVATE conga::conga)
 conga_target_warnings(compile_time_motor_compose)
 
-foreach(module algebra kinematics dynamics cdts optim render)
+foreach(module algebra kinematics dynamics cdts optim sim render)
   add_subdirectory(${module})
 endforeach()
 
