@@ -1,100 +1,25 @@
 // conga/sim/rigid_plate_plant.hpp and log.hpp: after construction (and reserve), stepping the
 // plant and recording samples allocate nothing — on the normal path and on every failure path.
 //
-// Two counters watch the heap: a replacement of the global operator new family (counts every
-// std:: container and anything else that uses new), and Eigen's run-time check
-// (EIGEN_RUNTIME_NO_MALLOC) with eigen_assert redefined to count instead of abort.
-// This translation unit is a program of its own because the replacements are global.
-#include <atomic>
-#include <cstdlib>
-#include <new>
+// The counters of tests/common/allocation_counter.hpp watch the heap (operator new, malloc
+// outside sanitizer builds, Eigen's run-time check). A program of its own: they are global.
+#include "common/allocation_counter.hpp"
 
-namespace sim_allocation {
-inline std::atomic<bool> counting{false};
-inline std::atomic<long> new_calls{0};
-inline std::atomic<long> eigen_refusals{0};
-}  // namespace sim_allocation
-
-#define EIGEN_RUNTIME_NO_MALLOC
-#define eigen_assert(x)                                     \
-  do {                                                      \
-    if (!(x)) sim_allocation::eigen_refusals.fetch_add(1); \
-  } while (false)
-
-#include <gtest/gtest.h>
-
-#include <Eigen/Core>
 #include <limits>
+#include <utility>
 #include <vector>
 
 #include "conga/sim/log.hpp"
 #include "conga/sim/rigid_plate_plant.hpp"
 #include "sim/plant_fixtures.hpp"
 
-namespace {
-void* counted_new(std::size_t n) {
-  if (sim_allocation::counting.load()) sim_allocation::new_calls.fetch_add(1);
-  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
-  throw std::bad_alloc();
-}
-void* counted_aligned_new(std::size_t n, std::align_val_t alignment) {
-  if (sim_allocation::counting.load()) sim_allocation::new_calls.fetch_add(1);
-  const std::size_t a = static_cast<std::size_t>(alignment);
-  if (void* p = std::aligned_alloc(a, ((n == 0 ? 1 : n) + a - 1) / a * a)) return p;
-  throw std::bad_alloc();
-}
-}  // namespace
-void* operator new(std::size_t n) {
-  return counted_new(n);
-}
-void* operator new[](std::size_t n) {
-  return counted_new(n);
-}
-void* operator new(std::size_t n, std::align_val_t a) {
-  return counted_aligned_new(n, a);
-}
-void* operator new[](std::size_t n, std::align_val_t a) {
-  return counted_aligned_new(n, a);
-}
-void operator delete(void* p) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p) noexcept {
-  std::free(p);
-}
-void operator delete(void* p, std::size_t) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p, std::size_t) noexcept {
-  std::free(p);
-}
-void operator delete(void* p, std::align_val_t) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p, std::align_val_t) noexcept {
-  std::free(p);
-}
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p, std::size_t, std::align_val_t) noexcept {
-  std::free(p);
-}
-
 namespace conga::sim {
 namespace {
 
-/// Allocations (operator new calls + Eigen refusals) made while f runs.
+/// Allocations (operator new, malloc, Eigen refusals) made while f runs.
 template <class F>
 long allocations_in(F&& f) {
-  sim_allocation::new_calls = 0;
-  sim_allocation::eigen_refusals = 0;
-  Eigen::internal::set_is_malloc_allowed(false);
-  sim_allocation::counting = true;
-  f();
-  sim_allocation::counting = false;
-  Eigen::internal::set_is_malloc_allowed(true);
-  return sim_allocation::new_calls.load() + sim_allocation::eigen_refusals.load();
+  return ::conga::test::traffic_of(std::forward<F>(f)).total();
 }
 
 TEST(PlantAllocation, TheCountersSeeAllocations) {
