@@ -4,6 +4,7 @@
 #include "common/allocation_counter.hpp"
 
 #include <cmath>
+#include <utility>
 #include <vector>
 
 #include "conga/optim/ilqr.hpp"
@@ -17,7 +18,9 @@ using Model = OcpModel<14, 28, 14>;
 using State = Vector<28>;
 using Control = Vector<14>;
 
-Model dual_shaped_model(bool limits) {
+/// `regularized`: the velocity penalty as the model's diagonal state regularisation (with a
+/// small pull of q towards 0.05) instead of a state residual.
+Model dual_shaped_model(bool limits, bool regularized = false) {
   Model model(10, DoubleIntegrator{0.01});
   model.add_configuration_residual(
       14,
@@ -27,10 +30,17 @@ Model dual_shaped_model(bool limits) {
           for (int i = 0; i < 14; ++i) (*J)(i, i) = std::cos(q[i]);
       },
       NodeWeights{1.0, 10.0});
-  model.add_state_residual(14, [](const State& x, ValueRef r, JacobianRef<28>* J) {
-    r = x.tail<14>();
-    if (J) J->rightCols<14>().setIdentity();
-  });
+  if (regularized) {
+    State reference = State::Zero(), weights = State::Ones();
+    reference.head<14>().setConstant(0.05);
+    weights.head<14>().setConstant(1e-2);
+    model.set_state_regularization(reference, weights, NodeWeights{1.0, 2.0});
+  } else {
+    model.add_state_residual(14, [](const State& x, ValueRef r, JacobianRef<28>* J) {
+      r = x.tail<14>();
+      if (J) J->rightCols<14>().setIdentity();
+    });
+  }
   model.set_control_weight(1e-3);
   if (limits) {
     model.set_control_limits(Control::Constant(-20.0), Control::Constant(20.0));
@@ -49,8 +59,10 @@ Model dual_shaped_model(bool limits) {
 }
 
 TEST(IlqrAllocation, SolvesAndMpcTicksAllocateNothingAfterWarmUp) {
-  for (const bool limits : {false, true}) {
-    const Model model = dual_shaped_model(limits);
+  for (const auto& [limits, regularized] :
+       {std::pair{false, false}, std::pair{true, false}, std::pair{false, true},
+        std::pair{true, true}}) {
+    const Model model = dual_shaped_model(limits, regularized);
     IlqrSolver<14, 28, 14> solver;
     IlqrSummary summary;
     State x0 = State::Zero();
@@ -73,7 +85,8 @@ TEST(IlqrAllocation, SolvesAndMpcTicksAllocateNothingAfterWarmUp) {
         x = next;
         solver.shift();
         solver.solve(model, x, summary);
-      }))) << (limits ? "with limits" : "without limits");
+      }))) << (limits ? "with limits" : "without limits")
+           << (regularized ? ", diagonal state regularisation" : "");
       EXPECT_NE(summary.status, IlqrStatus::numerical_failure);
     }
   }

@@ -646,4 +646,140 @@ TEST(OcpModel, NodeIndexedTermsSeeTheirNode) {
   for (int k = 0; k < 5; ++k) EXPECT_EQ(seen[k], k);
 }
 
+
+// ---- the diagonal state regularisation ------------------------------------------------------------
+
+/// The nonlinear problem without its velocity term, plus ½σ Σ d(x − x̂)² either as the model's
+/// diagonal regularisation or as the equivalent state residual diag(√d)(x − x̂) with weights σ.
+struct Regularized {
+  State reference{0.1, -0.4, 0.3, -0.2};
+  State weights{0.5, 0.0, 2.0, 0.25};  // one coordinate left out
+  NodeWeights scale{0.3, 4.0};
+
+  Model model(int N, bool diagonal, Discretization discretization = Discretization::exact) const {
+    Model m = nonlinear_model(N, discretization);
+    m.set_state_weight(0, N, 0.0);  // switch the velocity term off
+    for (int k = 0; k < N; ++k) m.set_state_weight(0, k, 0.0);
+    if (diagonal) {
+      m.set_state_regularization(reference, weights, scale);
+    } else {
+      m.add_state_residual(
+          kNx,
+          [this](const State& x, ValueRef r, JacobianRef<kNx>* J) {
+            const State root = weights.cwiseSqrt();
+            r = root.cwiseProduct(x - reference);
+            if (J) *J = root.asDiagonal();
+          },
+          scale, "diag(sqrt d)(x - ref)");
+    }
+    return m;
+  }
+};
+
+TEST(OcpModel, StateRegularizationGivesTheSolutionOfTheEquivalentStateResidual) {
+  const Regularized p;
+  for (const Discretization discretization :
+       {Discretization::exact, Discretization::semi_implicit_euler}) {
+    const int N = 12;
+    const State x0(0.2, 0.9, -0.5, 0.3);
+    const Model diagonal = p.model(N, true, discretization);
+    const Model residual = p.model(N, false, discretization);
+    Solver a, b;
+    const IlqrSummary sa = a.solve(diagonal, x0), sb = b.solve(residual, x0);
+    ASSERT_EQ(sa.status, IlqrStatus::converged) << sa.brief_report();
+    ASSERT_EQ(sb.status, IlqrStatus::converged) << sb.brief_report();
+    EXPECT_EQ(sa.iterations, sb.iterations);
+    EXPECT_NEAR(sa.final_cost, sb.final_cost, 1e-12 * std::abs(sb.final_cost));
+    for (int k = 0; k < N; ++k) {
+      EXPECT_LT((a.controls()[k] - b.controls()[k]).cwiseAbs().maxCoeff(), 1e-12) << k;
+      EXPECT_LT((a.gains()[k] - b.gains()[k]).cwiseAbs().maxCoeff(), 1e-12) << k;
+    }
+    for (int k = 0; k <= N; ++k)
+      EXPECT_LT((a.states()[k] - b.states()[k]).cwiseAbs().maxCoeff(), 1e-12) << k;
+    // The same cost along an arbitrary trajectory too, and a node-dependent scale.
+    std::vector<Control> U(N);
+    for (int k = 0; k < N; ++k) U[k] = Control(std::sin(0.4 * k), std::cos(0.9 * k));
+    Model d2 = p.model(N, true, discretization), r2 = p.model(N, false, discretization);
+    d2.set_state_regularization_scale(5, 7.0);
+    r2.set_state_weight(1, 5, 7.0);
+    Solver c, e;
+    ASSERT_TRUE(c.set_controls(d2, U) && e.set_controls(r2, U));
+    ASSERT_TRUE(c.compute_gains(d2, x0) && e.compute_gains(r2, x0));
+    const double cost_c = c.trial_cost(d2, x0, 0.0), cost_e = e.trial_cost(r2, x0, 0.0);
+    EXPECT_NEAR(cost_c, cost_e, 1e-12 * std::abs(cost_e));
+    for (int k = 0; k < N; ++k)
+      EXPECT_LT((c.cost_gradient()[k] - e.cost_gradient()[k]).cwiseAbs().maxCoeff(), 1e-12);
+  }
+}
+
+TEST(OcpModel, StateRegularizationCostGradientMatchesFiniteDifferences) {
+  const Regularized p;
+  const int N = 6;
+  const Model model = p.model(N, true, Discretization::semi_implicit_euler);
+  const State x0(0.2, 0.9, -0.5, 0.3);
+  std::vector<Control> U(N);
+  std::mt19937 rng(7);
+  std::normal_distribution<double> n;
+  for (auto& u : U) u = Control(n(rng), n(rng));
+  Solver solver;
+  ASSERT_TRUE(solver.set_controls(model, U));
+  ASSERT_TRUE(solver.compute_gains(model, x0));
+  VectorXd analytic(N * kNu);
+  for (int k = 0; k < N; ++k) analytic.segment(k * kNu, kNu) = solver.cost_gradient()[k];
+  const auto total_cost = [&](const VectorXd& flat) {
+    Solver other;
+    std::vector<Control> V(N);
+    for (int k = 0; k < N; ++k) V[k] = flat.segment(k * kNu, kNu);
+    other.set_controls(model, V);
+    other.compute_gains(model, x0);
+    VectorXd out(1);
+    out[0] = other.trial_cost(model, x0, 0.0);
+    return out;
+  };
+  VectorXd flat(N * kNu);
+  for (int k = 0; k < N; ++k) flat.segment(k * kNu, kNu) = U[k];
+  const MatrixXd numeric = conga::test::central_difference(total_cost, flat);
+  EXPECT_TRUE(conga::test::jacobian_near(analytic.transpose(), numeric, 1e-7));
+}
+
+TEST(OcpModel, StateRegularizationRejectsBadArguments) {
+  Model model(5, DoubleIntegrator{0.01});
+  const State ok = State::Constant(1.0);
+  State nan = ok;
+  nan[2] = std::nan("");
+  State negative = ok;
+  negative[1] = -1e-3;
+  State inf = ok;
+  inf[3] = std::numeric_limits<double>::infinity();
+  EXPECT_THROW(model.set_state_regularization(nan, ok), std::invalid_argument);
+  EXPECT_THROW(model.set_state_regularization(inf, ok), std::invalid_argument);
+  EXPECT_THROW(model.set_state_regularization(ok, nan), std::invalid_argument);
+  EXPECT_THROW(model.set_state_regularization(ok, negative), std::invalid_argument);
+  EXPECT_THROW(model.set_state_regularization(ok, inf), std::invalid_argument);
+  EXPECT_THROW(model.set_state_regularization(ok, ok, NodeWeights{-1.0, 1.0}),
+               std::invalid_argument);
+  EXPECT_THROW(model.set_state_regularization(ok, ok, NodeWeights{1.0, std::nan("")}),
+               std::invalid_argument);
+  EXPECT_THROW(model.set_state_regularization_scale(0, 1.0), std::logic_error);  // none set
+  EXPECT_FALSE(model.has_state_regularization());
+  model.set_state_regularization(ok, ok, NodeWeights{0.5, 2.0});
+  EXPECT_TRUE(model.has_state_regularization());
+  EXPECT_EQ(model.state_regularization_scale().size(), 6u);
+  EXPECT_EQ(model.state_regularization_scale().back(), 2.0);
+  EXPECT_THROW(model.set_state_regularization_scale(6, 1.0), std::out_of_range);
+  EXPECT_THROW(model.set_state_regularization_scale(-1, 1.0), std::out_of_range);
+  EXPECT_THROW(model.set_state_regularization_scale(2, -1.0), std::invalid_argument);
+  EXPECT_TRUE(model.check(State::Zero()).empty());
+  // Dynamic sizes: a wrong length throws at set-up, the model stays as it was.
+  OcpModel<> dynamic(5, DoubleIntegrator{0.01}, 2);
+  EXPECT_THROW(dynamic.set_state_regularization(VectorXd::Zero(3), VectorXd::Ones(4)),
+               std::invalid_argument);
+  EXPECT_THROW(dynamic.set_state_regularization(VectorXd::Zero(4), VectorXd::Ones(5)),
+               std::invalid_argument);
+  EXPECT_FALSE(dynamic.has_state_regularization());
+  dynamic.set_state_regularization(VectorXd::Zero(4), VectorXd::Ones(4));
+  IlqrSolver<> solver;
+  EXPECT_EQ(solver.solve(dynamic, VectorXd::Constant(4, 0.1)).status, IlqrStatus::converged);
+}
+
 }  // namespace

@@ -366,9 +366,25 @@ bool IlqrSolver<NQ, NX, NU>::node_cost(const Model& model, int k, const State& x
       if (!lxx->diagonal().allFinite()) return false;
     }
   }
-  if (derivatives)  // mirror the lower triangle the rank updates wrote
-    for (Eigen::Index j = 1; j < nx_; ++j)
+  // Diagonal state regularisation ½σ Σ d(x − x̂)²: O(n_x), no Jacobian (x, x̂, d are finite).
+  if (model.has_state_regularization()) {
+    const double sigma = model.state_regularization_scale()[node];
+    if (sigma != 0.0) {
+      const auto e = x - model.state_reference();
+      const State& d = model.state_regularization_weights();
+      value += 0.5 * sigma * d.dot(e.cwiseAbs2());
+      if (derivatives) {
+        lx->noalias() += sigma * d.cwiseProduct(e);
+        lxx->diagonal().noalias() += sigma * d;
+      }
+    }
+  }
+  if (derivatives) {  // mirror the lower triangle the rank updates wrote (n_q × n_q without
+                      // state terms at this node: the rest of lₓₓ is zero or diagonal)
+    const Eigen::Index mirrored = row > 0 ? nx_ : nq_;
+    for (Eigen::Index j = 1; j < mirrored; ++j)
       for (Eigen::Index i = 0; i < j; ++i) (*lxx)(i, j) = (*lxx)(j, i);
+  }
   if (u != nullptr) value += 0.5 * model.control_weight().dot(u->cwiseAbs2());
   if (plain_cost != nullptr) *plain_cost += value;
 

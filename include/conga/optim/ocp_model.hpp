@@ -7,12 +7,15 @@
 ///                u_lower ≤ uₖ ≤ u_upper                  (control limits, in the backward pass)
 ///                x_lower ≤ xₖ ≤ x_upper, cₖ(qₖ) = 0      (state limits, equality constraints:
 ///                                                         augmented Lagrangian, k ≥ 1)
-///     lₖ(x, u) = ½ Σᵢ wᵢₖ‖rᵢ(q)‖² + ½ Σⱼ wⱼₖ‖sⱼ(x)‖² + ½ uᵀ diag(R) u,   q = x[0 : n_q]
+///     lₖ(x, u) = ½ Σᵢ wᵢₖ‖rᵢ(q)‖² + ½ Σⱼ wⱼₖ‖sⱼ(x)‖² + ½ σₖ Σₘ dₘ(xₘ − x̂ₘ)² + ½ uᵀ diag(R) u,
+///     q = x[0 : n_q]
 ///
 /// Configuration terms rᵢ(q) have the callable shape of conga::optim::Problem — `bool f(q,
 /// ValueRef value, JacobianRef<NQ>* J_value_q)` — so every CDTS residual plugs in unchanged; a
 /// term may also take the node index first, `bool f(int node, q, value, J)`, for references that
-/// move along the horizon. State terms sⱼ(x) take the whole state. Each term has a weight per
+/// move along the horizon. State terms sⱼ(x) take the whole state. The diagonal state
+/// regularisation ½σₖ Σₘ dₘ(xₘ − x̂ₘ)² (set_state_regularization) is the cheap form of a state
+/// term with an identity Jacobian: the solver adds its derivatives in O(n_x). Each term has a weight per
 /// node (0 switches it off there). All terms of one node are evaluated one after the other at the
 /// same q, so CDTS residuals that share a DualArmWorkspace compute the kinematics once per node.
 ///
@@ -154,6 +157,50 @@ class OcpModel {
     return static_cast<int>(state_terms_.size()) - 1;
   }
 
+  /// Sets the diagonal state regularisation ½ σₖ Σₘ dₘ (xₘ − x̂ₘ)² at every node k, with
+  /// x̂ = `reference`, d = `weights` (entries ≥ 0; 0 leaves a coordinate out) and σₖ =
+  /// `scale.running` on nodes 0 … N−1, `scale.terminal` on node N. The same cost as
+  /// add_state_residual with r = diag(√d)(x − x̂) and weights `scale`, but the solver adds its
+  /// derivatives directly (lₓ += σ d∘(x − x̂), diag(lₓₓ) += σ d) without a Jacobian. A second
+  /// call replaces the first. Throws std::invalid_argument on a wrong size, a non-finite entry or
+  /// a negative weight or scale.
+  void set_state_regularization(const State& reference, const State& weights,
+                                NodeWeights scale = {}) {
+    const char* who = "conga::optim::OcpModel::set_state_regularization: ";
+    if (reference.size() != nx_ || weights.size() != nx_)
+      throw std::invalid_argument(std::string(who) + "reference and weights need n_x entries");
+    if (!reference.allFinite())
+      throw std::invalid_argument(std::string(who) + "the reference is not finite");
+    if (!weights.allFinite() || (weights.array() < 0.0).any())
+      throw std::invalid_argument(std::string(who) +
+                                  "the weights must be non-negative and finite");
+    const auto bad = [](double w) { return !(w >= 0.0) || !std::isfinite(w); };
+    if (bad(scale.running) || bad(scale.terminal))
+      throw std::invalid_argument(std::string(who) + "the scale must be non-negative and finite");
+    state_reference_ = reference;
+    state_regularization_weights_ = weights;
+    state_regularization_scale_.assign(static_cast<std::size_t>(horizon_) + 1, scale.running);
+    state_regularization_scale_.back() = scale.terminal;
+    has_state_regularization_ = true;
+  }
+  /// σₖ of the state regularisation at node k (0 … N). Throws std::logic_error if none is set,
+  /// std::out_of_range for a bad node, std::invalid_argument for a negative or non-finite σ.
+  void set_state_regularization_scale(int node, double scale) {
+    const char* who = "conga::optim::OcpModel::set_state_regularization_scale: ";
+    if (!has_state_regularization_)
+      throw std::logic_error(std::string(who) + "no state regularisation is set");
+    if (node < 0 || node > horizon_)
+      throw std::out_of_range(std::string(who) + "node index out of range");
+    if (!(scale >= 0.0) || !std::isfinite(scale))
+      throw std::invalid_argument(std::string(who) + "the scale must be non-negative and finite");
+    state_regularization_scale_[static_cast<std::size_t>(node)] = scale;
+  }
+  /// Removes the state regularisation.
+  void clear_state_regularization() noexcept {
+    has_state_regularization_ = false;
+    state_regularization_scale_.clear();
+  }
+
   /// Equality constraint c(q) = 0 at the running nodes 1 … N−1 (if `running`) and at the
   /// terminal node (if `terminal`); node 0 is fixed by x₀ and never constrained.
   template <class F>
@@ -204,6 +251,17 @@ class OcpModel {
     return constraint_terms_;
   }
   [[nodiscard]] const Control& control_weight() const noexcept { return control_weight_; }
+  [[nodiscard]] bool has_state_regularization() const noexcept {
+    return has_state_regularization_;
+  }
+  /// x̂, d and σₖ (one per node 0 … N) of the state regularisation (meaningful if set).
+  [[nodiscard]] const State& state_reference() const noexcept { return state_reference_; }
+  [[nodiscard]] const State& state_regularization_weights() const noexcept {
+    return state_regularization_weights_;
+  }
+  [[nodiscard]] const std::vector<double>& state_regularization_scale() const noexcept {
+    return state_regularization_scale_;
+  }
   [[nodiscard]] bool has_control_limits() const noexcept { return has_control_limits_; }
   [[nodiscard]] bool has_state_limits() const noexcept { return has_state_limits_; }
   [[nodiscard]] const Control& control_lower() const noexcept { return control_lower_; }
@@ -242,6 +300,9 @@ class OcpModel {
     if (control_weight_.size() != nu_) return "the control weight has the wrong size";
     if (!control_weight_.allFinite() || (control_weight_.array() < 0.0).any())
       return "the control weight is negative or not finite";
+    if (has_state_regularization_ &&
+        state_regularization_scale_.size() != static_cast<std::size_t>(horizon_) + 1)
+      return "the state regularisation does not fit the horizon";
     if (has_control_limits_) {
       if (control_lower_.size() != nu_ || control_upper_.size() != nu_)
         return "control limits have the wrong size";
@@ -346,6 +407,9 @@ class OcpModel {
   bool has_state_limits_ = false;
   Control control_lower_, control_upper_;
   State state_lower_, state_upper_;
+  bool has_state_regularization_ = false;
+  State state_reference_, state_regularization_weights_;
+  std::vector<double> state_regularization_scale_;
 };
 
 }  // namespace conga::optim
