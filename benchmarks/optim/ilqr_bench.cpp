@@ -3,7 +3,8 @@
 //
 // Reach/N — the problem benchmarks/optim/crocoddyl_ilqr_peer.py builds in Crocoddyl, row for row:
 //   semi-implicit Euler (Crocoddyl's IntegratedActionModelEuler), both TCP positions reaching
-//   targets 10 cm away, x − x₀ regularisation, u regularisation. Written in Crocoddyl's
+//   targets 10 cm away, x − x₀ regularisation (OcpModel::set_state_regularization), u
+//   regularisation. Written in Crocoddyl's
 //   convention (a running node costs Δt × its differential cost w·½‖r‖², the terminal node its
 //   cost unscaled), which in ours is ½ w_ours ‖r‖² with w_ours = Δt·w running and w terminal:
 //     TCP position   running 10     terminal 1000
@@ -113,13 +114,10 @@ struct Reach {
                                    optim::NodeWeights{kDt * w.position_running,
                                                       w.position_terminal},
                                    i == 0 ? "tcp 1" : "tcp 2");
-    m.add_state_residual(
-        28,
-        [x_ref = x0](const State& x, optim::ValueRef r, optim::JacobianRef<28>* J) {
-          r = x - x_ref;
-          if (J != nullptr) J->setIdentity();
-        },
-        optim::NodeWeights{kDt * w.state_running, w.state_terminal}, "x - x0");
+    // x − x₀ as the diagonal state regularisation (½σ‖x − x₀‖², derivatives in O(n_x)): the
+    // same cost as a 28-row state residual with an identity Jacobian.
+    m.set_state_regularization(x0, State::Ones(),
+                               optim::NodeWeights{kDt * w.state_running, w.state_terminal});
     m.set_control_weight(kDt * w.control);
     return m;
   }
@@ -170,13 +168,10 @@ Eq26 make_eq26(int horizon) {
         if (J != nullptr) J->setIdentity();
       },
       optim::NodeWeights{1e-2, 1e-2}, "stay close");
-  model.add_state_residual(
-      14,
-      [](const State& x, optim::ValueRef r, optim::JacobianRef<28>* J) {
-        r = x.tail<14>();
-        if (J != nullptr) J->rightCols<14>().setIdentity();
-      },
-      optim::NodeWeights{1e-2, 10.0}, "velocity");
+  // Velocity ½w‖q̇‖² as the diagonal state regularisation (reference 0, weights 0 on q, 1 on q̇).
+  State velocity_weights = State::Zero();
+  velocity_weights.tail<14>().setOnes();
+  model.set_state_regularization(State::Zero(), velocity_weights, optim::NodeWeights{1e-2, 10.0});
   model.set_control_weight(1e-5);
   State x0 = State::Zero();
   x0.head<14>() = q_start;
