@@ -147,13 +147,13 @@ class PlateBalanceController {
           if (J != nullptr) J->setIdentity();
         },
         optim::NodeWeights{p.weight_posture, p.weight_posture}, "posture");
-    model_.add_state_residual(
-        14,
-        [](const State& x, optim::ValueRef r, optim::JacobianRef<28>* J) {
-          r = x.tail<14>();
-          if (J != nullptr) J->rightCols<14>().setIdentity();
-        },
-        optim::NodeWeights{p.weight_velocity, p.weight_terminal_velocity}, "velocity");
+    // Velocity ½w‖q̇‖² as the diagonal state regularisation (reference 0, weight 1 on q̇ only):
+    // the same cost as a state residual q̇ with an identity Jacobian, derivatives in O(n_x).
+    State velocity_weights = State::Zero();
+    velocity_weights.tail<14>().setOnes();
+    model_.set_state_regularization(
+        State::Zero(), velocity_weights,
+        optim::NodeWeights{p.weight_velocity, p.weight_terminal_velocity});
     model_.set_control_weight(p.control_weight);
     plate_load_.wrench.setZero();
     plate_load_.wrench[2] = -0.5 * p.plate_mass * p.gravity;
