@@ -8,59 +8,12 @@
 #include <random>
 
 #include "conga/optim/box_qp.hpp"
+#include "optim/exhaustive_box_qp.hpp"
 
 namespace {
 
 using Eigen::MatrixXd;
 using Eigen::VectorXd;
-
-/// The minimiser of ½xᵀHx + gᵀx on the box by trying every split of the entries into
-/// free / at lower / at upper and keeping the one that satisfies the KKT conditions (H SPD, so it
-/// is unique). Independent of BoxQp: no Newton steps, no line search.
-VectorXd exhaustive_box_qp(const MatrixXd& H, const VectorXd& g, const VectorXd& lo,
-                           const VectorXd& hi) {
-  const int n = static_cast<int>(g.size());
-  int total = 1;
-  for (int i = 0; i < n; ++i) total *= 3;
-  for (int code = 0; code < total; ++code) {
-    VectorXd x = VectorXd::Zero(n);
-    std::vector<int> state(n), free;
-    int c = code;
-    for (int i = 0; i < n; ++i) {
-      state[i] = c % 3;
-      c /= 3;
-      if (state[i] == 1) x[i] = lo[i];
-      if (state[i] == 2) x[i] = hi[i];
-      if (state[i] == 0) free.push_back(i);
-      if (state[i] != 0 && !std::isfinite(x[i])) goto next;
-    }
-    {
-      const int m = static_cast<int>(free.size());
-      if (m > 0) {
-        MatrixXd Hff(m, m);
-        VectorXd rhs(m);
-        for (int a = 0; a < m; ++a) {
-          rhs[a] = -g[free[a]];
-          for (int i = 0; i < n; ++i)
-            if (state[i] != 0) rhs[a] -= H(free[a], i) * x[i];
-          for (int b = 0; b < m; ++b) Hff(a, b) = H(free[a], free[b]);
-        }
-        const VectorXd xf = Hff.llt().solve(rhs);
-        for (int a = 0; a < m; ++a) x[free[a]] = xf[a];
-      }
-      const VectorXd grad = H * x + g;
-      bool ok = true;
-      for (int i = 0; i < n && ok; ++i) {
-        if (state[i] == 0) ok = x[i] >= lo[i] - 1e-12 && x[i] <= hi[i] + 1e-12;
-        if (state[i] == 1) ok = grad[i] >= -1e-12;
-        if (state[i] == 2) ok = grad[i] <= 1e-12;
-      }
-      if (ok) return x;
-    }
-  next:;
-  }
-  return VectorXd::Constant(n, std::numeric_limits<double>::quiet_NaN());
-}
 
 TEST(BoxQp, MatchesExhaustiveActiveSetOnRandomProblems) {
   std::mt19937 rng(7);
@@ -82,7 +35,7 @@ TEST(BoxQp, MatchesExhaustiveActiveSetOnRandomProblems) {
     conga::optim::BoxQp<> qp(n);
     VectorXd x = VectorXd::Zero(n);
     ASSERT_TRUE(qp.solve(H, g, lo, hi, x, 100, 1e-13));
-    const VectorXd reference = exhaustive_box_qp(H, g, lo, hi);
+    const VectorXd reference = conga::test::exhaustive_box_qp(H, g, lo, hi);
     ASSERT_TRUE(reference.allFinite()) << "trial " << trial;
     EXPECT_LT((x - reference).cwiseAbs().maxCoeff(), 1e-10) << "trial " << trial;
     if (qp.clamped_count() > 0) ++with_active;

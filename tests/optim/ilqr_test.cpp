@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "common/jacobian_tester.hpp"
+#include "optim/exhaustive_box_qp.hpp"
 #include "conga/optim/ilqr.hpp"
 
 namespace {
@@ -372,42 +373,8 @@ VectorXd dense_box_lqr(const Model& model, const State& x0, int N, const Lqr& p,
   for (int i = 0; i < nU; ++i) F.col(i) = residuals(VectorXd::Unit(nU, i)) - f0;
   const MatrixXd H = F.transpose() * F;
   const VectorXd g = F.transpose() * f0;
-  int total = 1;
-  for (int i = 0; i < nU; ++i) total *= 3;
-  for (int code = 0; code < total; ++code) {
-    VectorXd U = VectorXd::Zero(nU);
-    std::vector<int> state(nU), free;
-    int c = code;
-    for (int i = 0; i < nU; ++i) {
-      state[i] = c % 3;
-      c /= 3;
-      if (state[i] == 1) U[i] = lo;
-      if (state[i] == 2) U[i] = hi;
-      if (state[i] == 0) free.push_back(i);
-    }
-    const int m = static_cast<int>(free.size());
-    if (m > 0) {
-      MatrixXd Hff(m, m);
-      VectorXd rhs(m);
-      for (int a = 0; a < m; ++a) {
-        rhs[a] = -g[free[a]];
-        for (int i = 0; i < nU; ++i)
-          if (state[i] != 0) rhs[a] -= H(free[a], i) * U[i];
-        for (int b = 0; b < m; ++b) Hff(a, b) = H(free[a], free[b]);
-      }
-      const VectorXd uf = Hff.fullPivLu().solve(rhs);
-      for (int a = 0; a < m; ++a) U[free[a]] = uf[a];
-    }
-    const VectorXd grad = H * U + g;
-    bool ok = true;
-    for (int i = 0; i < nU && ok; ++i) {
-      if (state[i] == 0) ok = U[i] >= lo - 1e-12 && U[i] <= hi + 1e-12;
-      if (state[i] == 1) ok = grad[i] >= -1e-12;
-      if (state[i] == 2) ok = grad[i] <= 1e-12;
-    }
-    if (ok) return U;
-  }
-  return VectorXd();
+  return conga::test::exhaustive_box_qp(H, g, VectorXd::Constant(nU, lo),
+                                        VectorXd::Constant(nU, hi));
 }
 
 TEST(Ilqr, ControlLimitsMatchADenseBoxConstrainedSolve) {

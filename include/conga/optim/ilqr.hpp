@@ -232,6 +232,33 @@ class IlqrSolver {
            (model.has_double_integrator() || A_.size() == u_.size());
   }
 
+  /// Writes √wᵢ rᵢ (and, with derivatives, √wᵢ Jᵢ) of the terms active at node k, evaluated at
+  /// v, one below the other into r / J. Returns the rows written, or −1 if a term refused.
+  template <int N>
+  static Eigen::Index stack_terms(const std::vector<OcpTerm<N>>& terms, int k, const Vector<N>& v,
+                                  bool derivatives, Eigen::VectorXd& r, StackedJacobian<N>& J) {
+    const auto node = static_cast<std::size_t>(k);
+    Eigen::Index row = 0;
+    for (const auto& term : terms) {
+      const double w = term.weights[node];
+      if (w == 0.0) continue;
+      ValueRef value = r.segment(row, term.rows);
+      bool ok;
+      if (derivatives) {
+        JacobianRef<N> block = J.middleRows(row, term.rows);
+        block.setZero();
+        ok = term.evaluate(k, v, value, &block);
+        block *= std::sqrt(w);
+      } else {
+        ok = term.evaluate(k, v, value, nullptr);
+      }
+      if (!ok) return -1;
+      value *= std::sqrt(w);
+      row += term.rows;
+    }
+    return row;
+  }
+
   /// Cost of node k at (x, u) (u ignored at the terminal node), with the augmented-Lagrangian
   /// terms when `augmented`; if `derivatives`, also lx_[k], lxx_[k] (the control part is
   /// diag(R), added in the backward pass). False if a term refused or is not finite.
@@ -305,62 +332,29 @@ bool IlqrSolver<NQ, NX, NU>::node_cost(const Model& model, int k, const State& x
   }
   double value = 0.0;
   q_ = x.head(nq_);
-  // Configuration terms, stacked with √w so that one product gives JᵀWJ.
-  Eigen::Index row = 0;
-  for (const auto& term : model.configuration_terms()) {
-    const double w = term.weights[node];
-    if (w == 0.0) continue;
-    ValueRef r = rq_.segment(row, term.rows);
-    bool ok;
-    if (derivatives) {
-      JacobianRef<NQ> J = Jq_.middleRows(row, term.rows);
-      J.setZero();
-      ok = term.evaluate(k, q_, r, &J);
-      J *= std::sqrt(w);
-    } else {
-      ok = term.evaluate(k, q_, r, nullptr);
-    }
-    if (!ok) return false;
-    r *= std::sqrt(w);
-    row += term.rows;
-  }
-  if (row > 0) {
-    const auto r = rq_.head(row);
+  // Configuration terms, then state terms, each stacked with √w so that one rank update gives
+  // JᵀWJ (the lower triangle only: half the work; a non-finite entry of J shows on its diagonal).
+  const Eigen::Index rows_q = stack_terms(model.configuration_terms(), k, q_, derivatives, rq_, Jq_);
+  if (rows_q < 0) return false;
+  if (rows_q > 0) {
+    const auto r = rq_.head(rows_q);
     if (!r.allFinite()) return false;
     value += 0.5 * r.squaredNorm();
     if (derivatives) {
-      const auto J = Jq_.topRows(row);
+      const auto J = Jq_.topRows(rows_q);
       lx->head(nq_).noalias() += J.transpose() * r;
-      // JᵀJ's lower triangle only (half the work); a non-finite entry of J shows on its diagonal.
       lxx->topLeftCorner(nq_, nq_).template selfadjointView<Eigen::Lower>().rankUpdate(J.transpose());
       if (!lxx->diagonal().head(nq_).allFinite()) return false;
     }
   }
-  // State terms.
-  row = 0;
-  for (const auto& term : model.state_terms()) {
-    const double w = term.weights[node];
-    if (w == 0.0) continue;
-    ValueRef r = rx_.segment(row, term.rows);
-    bool ok;
-    if (derivatives) {
-      JacobianRef<NX> J = Jx_.middleRows(row, term.rows);
-      J.setZero();
-      ok = term.evaluate(k, x, r, &J);
-      J *= std::sqrt(w);
-    } else {
-      ok = term.evaluate(k, x, r, nullptr);
-    }
-    if (!ok) return false;
-    r *= std::sqrt(w);
-    row += term.rows;
-  }
-  if (row > 0) {
-    const auto r = rx_.head(row);
+  const Eigen::Index rows_x = stack_terms(model.state_terms(), k, x, derivatives, rx_, Jx_);
+  if (rows_x < 0) return false;
+  if (rows_x > 0) {
+    const auto r = rx_.head(rows_x);
     if (!r.allFinite()) return false;
     value += 0.5 * r.squaredNorm();
     if (derivatives) {
-      const auto J = Jx_.topRows(row);
+      const auto J = Jx_.topRows(rows_x);
       lx->noalias() += J.transpose() * r;
       lxx->template selfadjointView<Eigen::Lower>().rankUpdate(J.transpose());
       if (!lxx->diagonal().allFinite()) return false;
@@ -381,7 +375,7 @@ bool IlqrSolver<NQ, NX, NU>::node_cost(const Model& model, int k, const State& x
   }
   if (derivatives) {  // mirror the lower triangle the rank updates wrote (n_q × n_q without
                       // state terms at this node: the rest of lₓₓ is zero or diagonal)
-    const Eigen::Index mirrored = row > 0 ? nx_ : nq_;
+    const Eigen::Index mirrored = rows_x > 0 ? nx_ : nq_;
     for (Eigen::Index j = 1; j < mirrored; ++j)
       for (Eigen::Index i = 0; i < j; ++i) (*lxx)(i, j) = (*lxx)(j, i);
   }
@@ -391,7 +385,7 @@ bool IlqrSolver<NQ, NX, NU>::node_cost(const Model& model, int k, const State& x
   // Augmented-Lagrangian terms (nodes ≥ 1): λᵀc + ½ρ‖c‖² and (‖max(0, μ + ρg)‖² − ‖μ‖²)/2ρ.
   if (augmented_ && k >= 1) {
     if (constraint_rows_ > 0) {
-      row = 0;
+      Eigen::Index row = 0;
       bool any = false;
       for (const auto& term : model.constraint_terms()) {
         ValueRef c = rc_.segment(row, term.rows);
