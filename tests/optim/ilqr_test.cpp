@@ -263,37 +263,41 @@ Model nonlinear_model(int N, Discretization discretization = Discretization::exa
   return model;
 }
 
+/// Asserts ∂J/∂u of the solver against central differences of the total cost at random
+/// controls (each J(U) by an independent solver's roll-out).
+void expect_cost_gradient_matches_finite_differences(const Model& model, const State& x0,
+                                                     unsigned seed) {
+  const int N = model.horizon();
+  std::vector<Control> U(static_cast<std::size_t>(N));
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> n;
+  for (auto& u : U) u = Control(n(rng), n(rng));
+  Solver solver;
+  ASSERT_TRUE(solver.set_controls(model, U));
+  ASSERT_TRUE(solver.compute_gains(model, x0));
+  VectorXd analytic(N * kNu);
+  for (int k = 0; k < N; ++k) analytic.segment(k * kNu, kNu) = solver.cost_gradient()[k];
+  const auto total_cost = [&](const VectorXd& flat) {
+    Solver other;
+    std::vector<Control> V(static_cast<std::size_t>(N));
+    for (int k = 0; k < N; ++k) V[k] = flat.segment(k * kNu, kNu);
+    other.set_controls(model, V);
+    other.compute_gains(model, x0);
+    VectorXd out(1);
+    out[0] = other.trial_cost(model, x0, 0.0);
+    return out;
+  };
+  VectorXd flat(N * kNu);
+  for (int k = 0; k < N; ++k) flat.segment(k * kNu, kNu) = U[k];
+  const MatrixXd numeric = conga::test::central_difference(total_cost, flat);
+  EXPECT_TRUE(conga::test::jacobian_near(analytic.transpose(), numeric, 1e-7));
+}
+
 TEST(Ilqr, CostGradientMatchesFiniteDifferences) {
   for (const Discretization discretization :
-       {Discretization::exact, Discretization::semi_implicit_euler}) {
-    const int N = 6;
-    const Model model = nonlinear_model(N, discretization);
-    const State x0(0.2, 0.9, -0.5, 0.3);
-    std::vector<Control> U(N);
-    std::mt19937 rng(3);
-    std::normal_distribution<double> n;
-    for (auto& u : U) u = Control(n(rng), n(rng));
-    Solver solver;
-    ASSERT_TRUE(solver.set_controls(model, U));
-    ASSERT_TRUE(solver.compute_gains(model, x0));
-    VectorXd analytic(N * kNu);
-    for (int k = 0; k < N; ++k) analytic.segment(k * kNu, kNu) = solver.cost_gradient()[k];
-    // J(U) by an independent roll-out of the model.
-    const auto total_cost = [&](const VectorXd& flat) {
-      Solver other;
-      std::vector<Control> V(N);
-      for (int k = 0; k < N; ++k) V[k] = flat.segment(k * kNu, kNu);
-      other.set_controls(model, V);
-      other.compute_gains(model, x0);
-      VectorXd out(1);
-      out[0] = other.trial_cost(model, x0, 0.0);
-      return out;
-    };
-    VectorXd flat(N * kNu);
-    for (int k = 0; k < N; ++k) flat.segment(k * kNu, kNu) = U[k];
-    const MatrixXd numeric = conga::test::central_difference(total_cost, flat);
-    EXPECT_TRUE(conga::test::jacobian_near(analytic.transpose(), numeric, 1e-7));
-  }
+       {Discretization::exact, Discretization::semi_implicit_euler})
+    expect_cost_gradient_matches_finite_differences(nonlinear_model(6, discretization),
+                                                    State(0.2, 0.9, -0.5, 0.3), 3);
 }
 
 TEST(Ilqr, PredictedDecreaseIsExactForLqrAndFirstOrderExactOtherwise) {
@@ -681,32 +685,8 @@ TEST(OcpModel, StateRegularizationGivesTheSolutionOfTheEquivalentStateResidual) 
 
 TEST(OcpModel, StateRegularizationCostGradientMatchesFiniteDifferences) {
   const Regularized p;
-  const int N = 6;
-  const Model model = p.model(N, true, Discretization::semi_implicit_euler);
-  const State x0(0.2, 0.9, -0.5, 0.3);
-  std::vector<Control> U(N);
-  std::mt19937 rng(7);
-  std::normal_distribution<double> n;
-  for (auto& u : U) u = Control(n(rng), n(rng));
-  Solver solver;
-  ASSERT_TRUE(solver.set_controls(model, U));
-  ASSERT_TRUE(solver.compute_gains(model, x0));
-  VectorXd analytic(N * kNu);
-  for (int k = 0; k < N; ++k) analytic.segment(k * kNu, kNu) = solver.cost_gradient()[k];
-  const auto total_cost = [&](const VectorXd& flat) {
-    Solver other;
-    std::vector<Control> V(N);
-    for (int k = 0; k < N; ++k) V[k] = flat.segment(k * kNu, kNu);
-    other.set_controls(model, V);
-    other.compute_gains(model, x0);
-    VectorXd out(1);
-    out[0] = other.trial_cost(model, x0, 0.0);
-    return out;
-  };
-  VectorXd flat(N * kNu);
-  for (int k = 0; k < N; ++k) flat.segment(k * kNu, kNu) = U[k];
-  const MatrixXd numeric = conga::test::central_difference(total_cost, flat);
-  EXPECT_TRUE(conga::test::jacobian_near(analytic.transpose(), numeric, 1e-7));
+  expect_cost_gradient_matches_finite_differences(
+      p.model(6, true, Discretization::semi_implicit_euler), State(0.2, 0.9, -0.5, 0.3), 7);
 }
 
 TEST(OcpModel, StateRegularizationRejectsBadArguments) {

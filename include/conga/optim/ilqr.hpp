@@ -274,6 +274,23 @@ class IlqrSolver {
   /// Riccati recursion with regularisation mu_; false if some Q_uu + μI is not positive
   /// definite on its free controls.
   bool backward_pass(const Model& model);
+  /// c of every constraint term at node k of x_ into rc_ (rows of terms inactive there: 0).
+  /// False if a term refused or is not finite.
+  bool constraint_values(const Model& model, int k) {
+    const auto node = static_cast<std::size_t>(k);
+    q_ = x_[node].head(nq_);
+    Eigen::Index row = 0;
+    for (const auto& term : model.constraint_terms()) {
+      ValueRef c = rc_.segment(row, term.rows);
+      row += term.rows;
+      if (term.weights[node] == 0.0) {
+        c.setZero();
+        continue;
+      }
+      if (!term.evaluate(k, q_, c, nullptr) || !c.allFinite()) return false;
+    }
+    return true;
+  }
   /// Worst constraint violation along x_.
   double constraint_violation(const Model& model);
   /// λ ← λ + ρc, μ ← max(0, μ + ρg) along x_.
@@ -616,17 +633,8 @@ double IlqrSolver<NQ, NX, NU>::constraint_violation(const Model& model) {
     const auto node = static_cast<std::size_t>(k);
     const State& x = x_[node];
     if (constraint_rows_ > 0) {
-      q_ = x.head(nq_);
-      Eigen::Index row = 0;
-      for (const auto& term : model.constraint_terms()) {
-        if (term.weights[node] != 0.0) {
-          ValueRef c = rc_.segment(row, term.rows);
-          if (!term.evaluate(k, q_, c, nullptr) || !c.allFinite())
-            return std::numeric_limits<double>::infinity();
-          worst = std::max(worst, c.cwiseAbs().maxCoeff());
-        }
-        row += term.rows;
-      }
+      if (!constraint_values(model, k)) return std::numeric_limits<double>::infinity();
+      worst = std::max(worst, rc_.cwiseAbs().maxCoeff());
     }
     if (model.has_state_limits()) {
       worst = std::max(worst, (model.state_lower() - x).maxCoeff());
@@ -641,18 +649,8 @@ void IlqrSolver<NQ, NX, NU>::update_multipliers(const Model& model) {
   for (int k = 1; k <= horizon_; ++k) {
     const auto node = static_cast<std::size_t>(k);
     const State& x = x_[node];
-    if (constraint_rows_ > 0) {
-      q_ = x.head(nq_);
-      Eigen::Index row = 0;
-      for (const auto& term : model.constraint_terms()) {
-        if (term.weights[node] != 0.0) {
-          ValueRef c = rc_.segment(row, term.rows);
-          if (term.evaluate(k, q_, c, nullptr) && c.allFinite())
-            equality_multipliers_[node].segment(row, term.rows) += rho_ * c;
-        }
-        row += term.rows;
-      }
-    }
+    if (constraint_rows_ > 0 && constraint_values(model, k))
+      equality_multipliers_[node] += rho_ * rc_;  // inactive rows are 0 in rc_
     if (model.has_state_limits()) {
       for (int i = 0; i < nx_; ++i) {
         double& lo = lower_multipliers_[node][i];
