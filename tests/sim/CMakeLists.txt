@@ -1,27 +1,20 @@
-# One test executable per sim header (tests mirror include/conga/sim/), plus the allocation test,
-# which replaces the global allocation functions and so needs a program of its own.
-foreach(name plant rigid_plate_plant atomic_file json_writer log)
+# One test executable per sim header (tests mirror include/conga/sim/), plus the allocation tests,
+# which replace the global allocation functions and so need programs of their own.
+foreach(name plant rigid_plate_plant atomic_file json_writer log plate_balance_run)
   conga_add_test(sim_${name}_test SOURCES ${name}_test.cpp)
 endforeach()
 conga_add_test(sim_plant_allocation_test SOURCES plant_allocation_test.cpp)
-
-# The ten-second hold, labelled `long` (ctest -LE long skips it). conga_add_test's settings, plus
-# the label.
-add_executable(sim_rigid_plate_plant_long_test rigid_plate_plant_long_test.cpp)
-target_link_libraries(sim_rigid_plate_plant_long_test PRIVATE conga::conga GTest::gtest_main)
-target_include_directories(sim_rigid_plate_plant_long_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)
-conga_target_warnings(sim_rigid_plate_plant_long_test)
-gtest_discover_tests(sim_rigid_plate_plant_long_test DISCOVERY_TIMEOUT 60
-                     PROPERTIES TIMEOUT 600 LABELS long)
-
-# Experiment D in closed loop (controller, MPC, plant).
-conga_add_test(sim_plate_balance_run_test SOURCES plate_balance_run_test.cpp)
 conga_add_test(sim_plate_balance_allocation_test SOURCES plate_balance_allocation_test.cpp)
 
-# An hour of random pushes (CONGA_SOAK_SECONDS overrides), labelled `long` like the 10 s hold.
-add_executable(sim_plate_balance_soak_test plate_balance_soak_test.cpp)
-target_link_libraries(sim_plate_balance_soak_test PRIVATE conga::conga GTest::gtest_main)
-target_include_directories(sim_plate_balance_soak_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)
-conga_target_warnings(sim_plate_balance_soak_test)
-gtest_discover_tests(sim_plate_balance_soak_test DISCOVERY_TIMEOUT 60
-                     PROPERTIES TIMEOUT 3600 LABELS long)
+# Tests labelled `long`, which the test presets skip (ctest -L long runs them): conga_add_test's
+# settings with the label and a longer timeout.
+function(conga_add_long_test name source timeout)
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE conga::conga GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  conga_target_warnings(${name})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${timeout} LABELS long)
+endfunction()
+# The ten-second hold, and an hour of random pushes on experiment D (CONGA_SOAK_SECONDS overrides).
+conga_add_long_test(sim_rigid_plate_plant_long_test rigid_plate_plant_long_test.cpp 600)
+conga_add_long_test(sim_plate_balance_soak_test plate_balance_soak_test.cpp 3600)
