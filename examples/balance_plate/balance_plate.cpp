@@ -111,7 +111,7 @@ int main(int argc, char** argv) {
               o.push ? "push on one hand" : "no push", o.duration);
   const sim::PlateBalanceRun run = sim::run_plate_balance(
       plant, controller, q0, settings,
-      [&](const sim::PlateBalanceSample& s) {
+      [&]([[maybe_unused]] const sim::PlateBalanceSample& s) {
         log.record(plant);  // solve times stay out of the CSV: the log is bit-reproducible
 #if defined(CONGA_EXAMPLES_HAVE_RENDER)
         if (!o.video.empty() &&
