@@ -61,13 +61,7 @@ void lift_hold_push(const sim::RigidPlatePlantOptions& options) {
 
 TEST(PlateBalanceRun, LiftsHoldsLevelAndRecoversFromAPush) { lift_hold_push({}); }
 
-TEST(PlateBalanceRun, ASoftGraspWorksToo) {
-#if defined(__SANITIZE_ADDRESS__)
-  // The same code paths as the test above; under ASan at -O0 a 5 s run costs about two minutes.
-  GTEST_SKIP() << "run in the release build only (sanitizer build)";
-#endif
-  lift_hold_push(soft_grasp());
-}
+TEST(PlateBalanceRun, ASoftGraspWorksToo) { lift_hold_push(soft_grasp()); }
 
 TEST(PlateBalanceRun, UndisturbedHoldKeepsTheRobotsStill) {
   const auto rig = robots::dual_panda_rig();
