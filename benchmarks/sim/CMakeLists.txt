@@ -1,3 +1,3 @@
 # Experiment D's loop: one plant step, one 1 kHz controller call, one MPC tick, and the closed
 # loop's real-time factor (docs/sim.md).
-conga_add_benchmark(sim_bench SOURCES sim_bench.cpp)
+conga_add_benchmark(sim_bench SOURCES sim_bench.cpp LIBS conga::sim)

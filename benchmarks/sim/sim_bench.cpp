@@ -3,6 +3,7 @@
 // a whole second of the closed loop; its counter `realtime_factor` is simulated / CPU time.
 #include <benchmark/benchmark.h>
 
+#include <conga/robots/dual_panda_rig.hpp>
 #include <conga/sim/plate_balance_run.hpp>
 #include <conga/sim/plate_grasp_configuration.hpp>
 #include <conga/sim/rigid_plate_plant.hpp>

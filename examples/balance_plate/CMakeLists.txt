@@ -3,3 +3,4 @@
 include(${PROJECT_SOURCE_DIR}/examples/common/experiments.cmake)
 add_executable(balance_plate balance_plate.cpp)
 conga_example_experiment_setup(balance_plate)
+target_link_libraries(balance_plate PRIVATE conga::sim)

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include <conga/robots/dual_panda_rig.hpp>
 #include <conga/sim/json_writer.hpp>
 #include <conga/sim/log.hpp>
 #include <conga/sim/plate_balance_run.hpp>

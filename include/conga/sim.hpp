@@ -2,11 +2,10 @@
 /// conga::sim — the simulated dual-Franka torque loop (docs/sim.md): the plant interface and our
 /// own plant (two Pandas and a plate in 6-D grasps, docs/math/plant.md), the experiment-D
 /// controller (MPC on eq. 26 at 100 Hz, inverse dynamics at 1 kHz), the closed-loop run with its
-/// metrics, the 1 ms CSV log, the JSON writer and atomic file writes. Header-only; uses dynamics,
-/// cdts and optim. Not part of <conga/conga.hpp>: the controller's non-template members
-/// instantiate the CDTS residuals, the OCP and the solver in every translation unit that includes
-/// it (≈ 35 s of g++ 12 at -O2 against 2.7 s for conga.hpp; measured 2026-12-17). Include the
-/// headers you use.
+/// metrics, the 1 ms CSV log, the JSON writer and atomic file writes. The plant, the controller
+/// and the grasp configuration are compiled once in the conga::sim library (CMake target
+/// conga::sim, find_package(conga COMPONENTS sim)); their headers declare concrete classes and
+/// cost a user's translation unit a few seconds, not the ≈ 35 s they cost as inline code.
 #include "conga/sim/atomic_file.hpp"
 #include "conga/sim/json_writer.hpp"
 #include "conga/sim/log.hpp"

@@ -1,16 +1,16 @@
 # One test executable per sim header (tests mirror include/conga/sim/), plus the allocation tests,
 # which replace the global allocation functions and so need programs of their own.
 foreach(name plant rigid_plate_plant atomic_file json_writer log plate_balance_run)
-  conga_add_test(sim_${name}_test SOURCES ${name}_test.cpp)
+  conga_add_test(sim_${name}_test SOURCES ${name}_test.cpp LIBS conga::sim)
 endforeach()
-conga_add_test(sim_plant_allocation_test SOURCES plant_allocation_test.cpp)
-conga_add_test(sim_plate_balance_allocation_test SOURCES plate_balance_allocation_test.cpp)
+conga_add_test(sim_plant_allocation_test SOURCES plant_allocation_test.cpp LIBS conga::sim)
+conga_add_test(sim_plate_balance_allocation_test SOURCES plate_balance_allocation_test.cpp LIBS conga::sim)
 
 # Tests labelled `long`, which the test presets skip (ctest -L long runs them): conga_add_test's
 # settings with the label and a longer timeout.
 function(conga_add_long_test name source timeout)
   add_executable(${name} ${source})
-  target_link_libraries(${name} PRIVATE conga::conga GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE conga::sim GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   conga_target_warnings(${name})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${timeout} LABELS long)

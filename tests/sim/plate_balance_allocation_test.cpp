@@ -3,6 +3,7 @@
 // own: the counters replace the global allocation functions.
 #include "common/allocation_counter.hpp"
 
+#include "conga/robots/dual_panda_rig.hpp"
 #include "conga/sim/log.hpp"
 #include "conga/sim/plate_balance_controller.hpp"
 #include "conga/sim/plate_grasp_configuration.hpp"

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "conga/robots/dual_panda_rig.hpp"
 #include "conga/sim/plate_balance_run.hpp"
 #include "conga/sim/plate_grasp_configuration.hpp"
 #include "conga/sim/rigid_plate_plant.hpp"

@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <random>
 
+#include "conga/robots/dual_panda_rig.hpp"
 #include "conga/sim/plate_balance_run.hpp"
 #include "conga/sim/plate_grasp_configuration.hpp"
 #include "conga/sim/rigid_plate_plant.hpp"
