@@ -2,7 +2,7 @@
 find_package(Ceres QUIET)
 set(_conga_dynamics_tests
     spatial_inertia model joint_transform rnea crba aba forward_dynamics friction energy
-    from_chain twist_bivector cholesky sin_cos)
+    from_chain twist_bivector cholesky sin_cos data status)
 foreach(t ${_conga_dynamics_tests})
   conga_add_test(dynamics_${t}_test SOURCES ${t}_test.cpp)
   if(Ceres_FOUND)

@@ -167,3 +167,12 @@ TEST(Crba, JetDerivativesMatchFiniteDifferences) {
 #endif
 
 }  // namespace
+
+namespace {
+// Issue 15: conversion to the fixed-size joint vector happened before the size check.
+TEST(Crba, FixedSizeModelRejectsAWronglySizedRunTimeVector) {
+  const auto model = conga::test::panda_dynamics_model<double>();
+  Data<double, 7> data(model);
+  EXPECT_THROW(mass_matrix(model, data, Eigen::VectorXd::Zero(5)), std::invalid_argument);
+}
+}  // namespace

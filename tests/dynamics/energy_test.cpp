@@ -46,3 +46,15 @@ TEST(Energy, KineticEnergyIsHalfTheMassMatrixQuadraticForm) {
 }
 
 }  // namespace
+
+namespace {
+// Issue 15: conversion to the fixed-size joint vector happened before the size check.
+TEST(Energy, FixedSizeModelRejectsAWronglySizedRunTimeVector) {
+  const auto model = conga::test::panda_dynamics_model<double>();
+  Data<double, 7> data(model);
+  const Eigen::VectorXd short_q = Eigen::VectorXd::Zero(5);
+  EXPECT_THROW(kinetic_energy(model, data, short_q, Vec7::Zero()), std::invalid_argument);
+  EXPECT_THROW(kinetic_energy(model, data, Vec7::Zero(), short_q), std::invalid_argument);
+  EXPECT_THROW(potential_energy(model, data, short_q), std::invalid_argument);
+}
+}  // namespace

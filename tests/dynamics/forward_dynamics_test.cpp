@@ -237,3 +237,24 @@ TEST(ForwardDynamics, JetCompilesAndAgreesWithDouble) {
 #endif
 
 }  // namespace
+
+namespace {
+// Issue 15: conversion to the fixed-size joint vector happened before the size check.
+TEST(ForwardDynamics, FixedSizeModelRejectsAWronglySizedRunTimeVector) {
+  const auto model = conga::test::panda_dynamics_model<double>();
+  Data<double, 7> data(model);
+  const Eigen::VectorXd bad = Eigen::VectorXd::Zero(5);
+  const Vec7 ok = Vec7::Zero();
+  const auto friction = conga::dynamics::franka_panda_friction<double>();
+  EXPECT_THROW(forward_dynamics(model, data, bad, ok, ok), std::invalid_argument);
+  EXPECT_THROW(forward_dynamics(model, data, ok, bad, ok), std::invalid_argument);
+  EXPECT_THROW(forward_dynamics(model, data, ok, ok, bad), std::invalid_argument);
+  EXPECT_THROW(forward_dynamics_crba(model, data, ok, ok, bad), std::invalid_argument);
+  EXPECT_THROW(forward_dynamics(model, data, ok, bad, ok, friction), std::invalid_argument);
+  EXPECT_THROW(forward_dynamics(model, data, ok, ok, bad, friction), std::invalid_argument);
+  EXPECT_THROW(aba(model, data, bad, ok, ok), std::invalid_argument);
+  EXPECT_THROW(aba(model, data, ok, ok, bad), std::invalid_argument);
+  EXPECT_THROW(update_joint_transforms(model, data, bad), std::invalid_argument);
+  EXPECT_THROW(conga::dynamics::friction_torque(friction, bad), std::invalid_argument);
+}
+}  // namespace

@@ -323,3 +323,19 @@ TEST(Rnea, JetGivesDoubleValuesAndCorrectDerivatives) {
 #endif
 
 }  // namespace
+
+namespace {
+// Issue 15: a 5-entry Eigen::VectorXd given to a 7-joint fixed-size model was converted to a
+// 7-vector before any size check: Release read past its end and returned numbers.
+TEST(Rnea, FixedSizeModelRejectsAWronglySizedRunTimeVector) {
+  const auto model = conga::test::panda_dynamics_model<double>();
+  Data<double, 7> data(model);
+  const Eigen::VectorXd short_q = Eigen::VectorXd::Zero(5);
+  const Vec7 ok = Vec7::Zero();
+  EXPECT_THROW(rnea(model, data, short_q, ok, ok), std::invalid_argument);
+  EXPECT_THROW(rnea(model, data, ok, short_q, ok), std::invalid_argument);
+  EXPECT_THROW(rnea(model, data, ok, ok, short_q), std::invalid_argument);
+  EXPECT_THROW(gravity_torque(model, data, short_q), std::invalid_argument);
+  EXPECT_THROW(nonlinear_effects(model, data, ok, short_q), std::invalid_argument);
+}
+}  // namespace

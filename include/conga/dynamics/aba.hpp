@@ -14,6 +14,7 @@
 #include "conga/dynamics/external_wrench.hpp"
 #include "conga/dynamics/joint_transform.hpp"
 #include "conga/dynamics/model.hpp"
+#include "conga/dynamics/status.hpp"
 
 namespace conga::dynamics {
 namespace detail {
@@ -48,22 +49,17 @@ inline void add_articulated_to_parent(const Matrix6<T>& Ia,
   parent.template bottomRightCorner<3, 3>() += C;
 }
 
-}  // namespace detail
-
-/// q̈ by the articulated-body algorithm, into data.ddq (also returned). Throws
-/// std::invalid_argument for a non-finite or wrongly sized input and std::runtime_error when a
-/// joint moves no inertia (the articulated inertia about its axis is 0, M is singular).
-template <class T, int N>
-inline const JointVector<T, N>& aba(const Model<T, N>& model,
-                                    Data<T, N>& data,
-                                    const std::type_identity_t<JointVector<T, N>>& q,
-                                    const std::type_identity_t<JointVector<T, N>>& qd,
-                                    const std::type_identity_t<JointVector<T, N>>& tau,
-                                    const ExternalWrench<T>* external_wrench = nullptr) {
+/// The three ABA passes, without checks. Inputs are read in passes 1–2 and data.qdd is written in
+/// pass 3 only, so an input may be data.qdd itself. Returns the first joint whose articulated
+/// inertia about its axis is not positive (M singular; data.qdd untouched), or −1.
+template <class T, int N, class Q, class Qd, class Tau>
+inline int aba_passes(const Model<T, N>& model,
+                      Data<T, N>& data,
+                      const Q& q,
+                      const Qd& qd,
+                      const Tau& tau,
+                      const ExternalWrench<T>* external_wrench) {
   using detail::cross;
-  detail::check_input(model, q, "q");
-  detail::check_input(model, qd, "qd");
-  detail::check_input(model, tau, "tau");
   const int n = model.dof();
 
   // Pass 1 (out): velocities, velocity-product accelerations c_i, rigid inertias and bias forces.
@@ -129,10 +125,7 @@ inline const JointVector<T, N>& aba(const Model<T, N>& model,
       D = body.axis.dot(U.template tail<3>());
       u = tau[i] - body.axis.dot(pA.template tail<3>());
     }
-    if (!(D > T(0)))
-      throw std::runtime_error("conga::dynamics::aba: joint " + std::to_string(i) +
-                               " moves no inertia (articulated inertia about its axis is not "
-                               "positive)");
+    if (!(D > T(0))) return i;
     const T Dinv = T(1) / D;
     data.inverse_joint_inertia[i] = Dinv;
     data.joint_bias[i] = u;
@@ -162,7 +155,7 @@ inline const JointVector<T, N>& aba(const Model<T, N>& model,
     A += data.bias_acceleration[k];
     const T qdd =
         data.inverse_joint_inertia[i] * (data.joint_bias[i] - data.joint_force_column[k].dot(A));
-    data.ddq[i] = qdd;
+    data.qdd[i] = qdd;
     if (body.type == JointType::revolute)
       A.template head<3>() += qdd * body.axis;
     else
@@ -170,7 +163,53 @@ inline const JointVector<T, N>& aba(const Model<T, N>& model,
     dw_parent = A.template head<3>();
     dv_parent = A.template tail<3>();
   }
-  return data.ddq;
+  return -1;
+}
+
+}  // namespace detail
+
+/// q̈ by the articulated-body algorithm, into data.qdd (also returned). Throws
+/// std::invalid_argument for a Data of another model or a non-finite or wrongly sized input, and
+/// std::runtime_error when a joint moves no inertia (the articulated inertia about its axis is
+/// not positive, M is singular).
+template <class T, int N, class Dq, class Dqd, class Dtau>
+inline const JointVector<T, N>& aba(const Model<T, N>& model,
+                                    Data<T, N>& data,
+                                    const Eigen::MatrixBase<Dq>& q,
+                                    const Eigen::MatrixBase<Dqd>& qd,
+                                    const Eigen::MatrixBase<Dtau>& tau,
+                                    const ExternalWrench<T>* external_wrench = nullptr) {
+  detail::check_data(model, data, "aba");
+  detail::check_input(model, q, "q");
+  detail::check_input(model, qd, "qd");
+  detail::check_input(model, tau, "tau");
+  detail::check_wrench(external_wrench);
+  const int joint =
+      detail::aba_passes(model, data, q.derived(), qd.derived(), tau.derived(), external_wrench);
+  if (joint >= 0)
+    throw std::runtime_error("conga::dynamics::aba: joint " + std::to_string(joint) +
+                             " moves no inertia (articulated inertia about its axis is not "
+                             "positive)");
+  return data.qdd;
+}
+
+/// aba without exceptions: data.qdd holds q̈ on Status::ok, zeros otherwise.
+template <class T, int N, class Dq, class Dqd, class Dtau>
+[[nodiscard]] inline Status try_aba(const Model<T, N>& model,
+                                    Data<T, N>& data,
+                                    const Eigen::MatrixBase<Dq>& q,
+                                    const Eigen::MatrixBase<Dqd>& qd,
+                                    const Eigen::MatrixBase<Dtau>& tau,
+                                    const ExternalWrench<T>* external_wrench = nullptr) noexcept {
+  Status s =
+      detail::first_failure({detail::data_status(model, data), detail::input_status(model, q),
+                             detail::input_status(model, qd), detail::input_status(model, tau),
+                             detail::wrench_status(external_wrench)});
+  if (s == Status::ok && detail::aba_passes(model, data, q.derived(), qd.derived(), tau.derived(),
+                                            external_wrench) >= 0)
+    s = Status::not_positive_definite;
+  if (s != Status::ok) data.qdd.setZero();
+  return s;
 }
 
 }  // namespace conga::dynamics

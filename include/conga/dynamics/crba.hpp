@@ -10,6 +10,7 @@
 #include "conga/dynamics/data.hpp"
 #include "conga/dynamics/joint_transform.hpp"
 #include "conga/dynamics/model.hpp"
+#include "conga/dynamics/status.hpp"
 
 namespace conga::dynamics {
 
@@ -72,12 +73,30 @@ inline const JointMatrix<T, N>& mass_matrix_from_transforms(const Model<T, N>& m
 
 /// M(q), full symmetric, into data.mass_matrix (also returned). Units kg·m² (revolute rows).
 /// Independent of gravity and of the base pose.
-template <class T, int N>
+template <class T, int N, class Dq>
 inline const JointMatrix<T, N>& mass_matrix(const Model<T, N>& model,
                                             Data<T, N>& data,
-                                            const std::type_identity_t<JointVector<T, N>>& q) {
-  update_joint_transforms(model, data, q);
+                                            const Eigen::MatrixBase<Dq>& q) {
+  detail::check_data(model, data, "mass_matrix");
+  detail::check_input(model, q, "q");
+  detail::joint_transforms_unchecked(model, data, q);
   return detail::mass_matrix_from_transforms(model, data);
+}
+
+/// mass_matrix without exceptions: data.mass_matrix holds M(q) on Status::ok, zeros otherwise.
+template <class T, int N, class Dq>
+[[nodiscard]] inline Status try_mass_matrix(const Model<T, N>& model,
+                                            Data<T, N>& data,
+                                            const Eigen::MatrixBase<Dq>& q) noexcept {
+  const Status s =
+      detail::first_failure({detail::data_status(model, data), detail::input_status(model, q)});
+  if (s != Status::ok) {
+    data.mass_matrix.setZero();
+    return s;
+  }
+  detail::joint_transforms_unchecked(model, data, q);
+  detail::mass_matrix_from_transforms(model, data);
+  return Status::ok;
 }
 
 }  // namespace conga::dynamics

@@ -2,10 +2,18 @@
 /// Workspace of the dynamics algorithms: every intermediate per-body quantity and the outputs.
 ///
 /// Built once per model (`Data data(model)`); the algorithms then write into it and never touch
-/// the heap, for either joint-count variant. Quantities are in each body's own frame unless the
-/// name says "base" (the chain's base frame). Spatial quantities are kept as pairs of 3-vectors
-/// (angular, linear) rather than 6-vectors: see docs/math/dynamics.md §2 for the correspondence
-/// to motor-algebra bivectors.
+/// the heap, for either joint-count variant. A Data remembers the joint count of the model it was
+/// made for, and every algorithm refuses a model of another size (std::invalid_argument, or
+/// Status::wrong_size from the `try_` forms) before writing anything. A Data may be shared by
+/// models of the same size (e.g. copies with another payload), never by two threads at once.
+///
+/// Outputs (`tau`, `qdd`, `mass_matrix`) are returned by const reference. Passing one back as an
+/// input of the next call on the same Data is safe (every algorithm reads or copies its inputs
+/// before it writes an output); holding one across a call that rewrites it is not:
+/// `rnea(m, d, ...) - gravity_torque(m, d, q)` subtracts d.tau from itself — copy first. Quantities
+/// are in each body's own frame unless the name says "base" (the chain's base frame). Spatial
+/// quantities are kept as pairs of 3-vectors (angular, linear) rather than 6-vectors: see
+/// docs/math/dynamics.md §2 for the correspondence to motor-algebra bivectors.
 #include "conga/dynamics/model.hpp"
 #include "conga/dynamics/types.hpp"
 
@@ -45,20 +53,25 @@ struct Data {
   // --- outputs ----------------------------------------------------------------------------------
   JointVector<T, N> tau;          ///< last rnea / gravity / nonlinear-effects result [N·m, N]
   JointMatrix<T, N> mass_matrix;  ///< last mass_matrix result, full symmetric
-  JointVector<T, N> ddq;          ///< last forward-dynamics result [rad/s², m/s²]
+  JointVector<T, N> qdd;          ///< last forward-dynamics result [rad/s², m/s²]
   /// Cholesky factor L of mass_matrix (lower triangle; M = L Lᵀ) and 1 / diag(L), left by
   /// forward_dynamics_crba for further solves at the same q (cholesky.hpp).
   JointMatrix<T, N> mass_matrix_factor;
   JointVector<T, N> mass_matrix_factor_inverse_diagonal;
+  /// Forward dynamics' copy of τ (minus friction): taken before data.tau is overwritten, so that
+  /// τ may be data.tau itself.
+  JointVector<T, N> net_torque;
 
   explicit Data(const Model<T, N>& model)
       : inverse_joint_inertia(model.dof()),
         joint_bias(model.dof()),
         tau(model.dof()),
         mass_matrix(model.dof(), model.dof()),
-        ddq(model.dof()),
+        qdd(model.dof()),
         mass_matrix_factor(model.dof(), model.dof()),
-        mass_matrix_factor_inverse_diagonal(model.dof()) {
+        mass_matrix_factor_inverse_diagonal(model.dof()),
+        net_torque(model.dof()),
+        dof_(model.dof()) {
     if constexpr (N == Eigen::Dynamic) {
       const auto n = static_cast<std::size_t>(model.dof());
       for (auto* v : {&rotation, &base_rotation}) v->resize(n);
@@ -72,11 +85,18 @@ struct Data {
         v->resize(n);
     }
     tau.setZero();
-    ddq.setZero();
+    qdd.setZero();
+    net_torque.setZero();
     mass_matrix.setZero();
     mass_matrix_factor.setZero();
     mass_matrix_factor_inverse_diagonal.setZero();
   }
+
+  /// Joint count of the model this Data was made for.
+  [[nodiscard]] int dof() const noexcept { return dof_; }
+
+ private:
+  int dof_;
 };
 
 }  // namespace conga::dynamics

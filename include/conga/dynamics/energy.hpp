@@ -6,17 +6,19 @@
 #include "conga/dynamics/data.hpp"
 #include "conga/dynamics/joint_transform.hpp"
 #include "conga/dynamics/model.hpp"
+#include "conga/dynamics/status.hpp"
 
 namespace conga::dynamics {
 
 /// T = Σ_i ½ V_iᵀ I_i V_i over the body twists V_i [J]. Uses data.rotation/translation and the
 /// velocity fields as scratch.
-template <class T, int N>
+template <class T, int N, class Dq, class Dqd>
 inline T kinetic_energy(const Model<T, N>& model,
                         Data<T, N>& data,
-                        const std::type_identity_t<JointVector<T, N>>& q,
-                        const std::type_identity_t<JointVector<T, N>>& qd) {
+                        const Eigen::MatrixBase<Dq>& q,
+                        const Eigen::MatrixBase<Dqd>& qd) {
   using detail::cross;
+  detail::check_data(model, data, "kinetic_energy");
   detail::check_input(model, q, "q");
   detail::check_input(model, qd, "qd");
   Vector3<T> w = Vector3<T>::Zero();
@@ -49,10 +51,11 @@ inline T kinetic_energy(const Model<T, N>& model,
 /// U = −Σ_i m_i g · c_i over the bodies' centres of mass c_i in WORLD coordinates [J], so it
 /// depends on the whole base pose (its translation adds a constant). Zero at U's reference is
 /// the world origin.
-template <class T, int N>
+template <class T, int N, class Dq>
 inline T potential_energy(const Model<T, N>& model,
                           Data<T, N>& data,
-                          const std::type_identity_t<JointVector<T, N>>& q) {
+                          const Eigen::MatrixBase<Dq>& q) {
+  detail::check_data(model, data, "potential_energy");
   detail::check_input(model, q, "q");
   Matrix3<T> R = Matrix3<T>::Identity();
   Vector3<T> o = Vector3<T>::Zero();

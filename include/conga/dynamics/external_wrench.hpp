@@ -33,18 +33,13 @@ struct ExternalWrench {
 namespace detail {
 
 /// The external wrench as (moment about the last body's origin, force), in the last body's axes.
-/// Needs data.rotation / data.translation of the current q.
+/// Needs data.rotation / data.translation of the current q; the wrench is checked by the caller.
 template <class T, int N>
 inline void external_wrench_on_last_body(const Model<T, N>& model,
                                          const Data<T, N>& data,
                                          const ExternalWrench<T>& ext,
                                          Vector3<T>& moment,
                                          Vector3<T>& force) {
-  using std::isfinite;
-  for (int i = 0; i < 6; ++i)
-    if (!isfinite(ext.wrench[i]))
-      throw std::invalid_argument("conga::dynamics: external wrench entry " + std::to_string(i) +
-                                  " is not finite");
   Vector3<T> f_tool = ext.wrench.template head<3>();
   Vector3<T> n_tool = ext.wrench.template tail<3>();
   if (ext.frame == WrenchFrame::world_aligned) {

@@ -34,54 +34,96 @@ struct JointFriction {
   JointVector<T, N> offset;   ///< f_o [N·m]
 };
 
-/// out += scale · τ_f(q̇). No allocation.
+namespace detail {
+
+/// The selected model's coefficient vectors have n entries each (none are read for `none`).
 template <class T, int N>
-inline void add_friction_torque(const JointFriction<T, N>& friction,
-                                const std::type_identity_t<JointVector<T, N>>& qd,
-                                const T& scale,
-                                JointVector<T, N>& out) {
+[[nodiscard]] inline const char* friction_size_mismatch(const JointFriction<T, N>& f,
+                                                        Eigen::Index n) noexcept {
+  const auto bad = [n](const JointVector<T, N>& c) { return c.size() != n; };
+  switch (f.model) {
+    case FrictionModel::none:
+      return nullptr;
+    case FrictionModel::sigmoid:
+      return bad(f.phi1) ? "phi1" : bad(f.phi2) ? "phi2" : bad(f.phi3) ? "phi3" : nullptr;
+    case FrictionModel::linear:
+      return bad(f.viscous)   ? "viscous"
+             : bad(f.coulomb) ? "coulomb"
+             : bad(f.offset)  ? "offset"
+                              : nullptr;
+  }
+  return nullptr;
+}
+
+/// out += scale · τ_f(q̇) with every size already checked. out may be q̇ itself (entry-wise).
+template <class T, int N, class Qd, class Out>
+inline void add_friction_unchecked(const JointFriction<T, N>& friction,
+                                   const Qd& qd,
+                                   const T& scale,
+                                   Out& out) {
   using std::exp;
   const Eigen::Index n = qd.size();
-  const auto need = [&](const JointVector<T, N>& c, const char* name) {
-    if (c.size() != n)
-      throw std::invalid_argument(std::string("conga::dynamics::friction: coefficient ") + name +
-                                  " has " + std::to_string(c.size()) + " entries, q̇ has " +
-                                  std::to_string(n));
-  };
-  if (out.size() != n) throw std::invalid_argument("conga::dynamics::friction: output size");
   switch (friction.model) {
     case FrictionModel::none:
       return;
     case FrictionModel::sigmoid:
-      need(friction.phi1, "phi1");
-      need(friction.phi2, "phi2");
-      need(friction.phi3, "phi3");
       for (Eigen::Index j = 0; j < n; ++j) {
         const T& p1 = friction.phi1[j];
         const T& p2 = friction.phi2[j];
         const T& p3 = friction.phi3[j];
-        out[j] += scale * (p1 / (T(1) + exp(-p2 * (qd[j] + p3))) - p1 / (T(1) + exp(-p2 * p3)));
+        const T v = qd[j];
+        out[j] += scale * (p1 / (T(1) + exp(-p2 * (v + p3))) - p1 / (T(1) + exp(-p2 * p3)));
       }
       return;
     case FrictionModel::linear:
-      need(friction.viscous, "viscous");
-      need(friction.coulomb, "coulomb");
-      need(friction.offset, "offset");
       for (Eigen::Index j = 0; j < n; ++j) {
-        const T sign = qd[j] > T(0) ? T(1) : (qd[j] < T(0) ? T(-1) : T(0));
+        const T v = qd[j];
+        const T sign = v > T(0) ? T(1) : (v < T(0) ? T(-1) : T(0));
         out[j] +=
-            scale * (friction.viscous[j] * qd[j] + friction.coulomb[j] * sign + friction.offset[j]);
+            scale * (friction.viscous[j] * v + friction.coulomb[j] * sign + friction.offset[j]);
       }
       return;
   }
 }
 
+template <class T, int N, class Dqd>
+inline void check_friction(const JointFriction<T, N>& friction, const Eigen::MatrixBase<Dqd>& qd) {
+  static_assert(std::is_same_v<typename Dqd::Scalar, T>,
+                "conga::dynamics::friction: q̇'s scalar type differs from the coefficients'");
+  if ((N != Eigen::Dynamic && qd.size() != N) || qd.cols() != 1)
+    throw std::invalid_argument("conga::dynamics::friction: q̇ has " + std::to_string(qd.size()) +
+                                " entries, the coefficients are for " + std::to_string(N) +
+                                " joints");
+  if (const char* name = friction_size_mismatch(friction, qd.size()))
+    throw std::invalid_argument(std::string("conga::dynamics::friction: coefficient ") + name +
+                                " does not have one entry per entry of q̇ (" +
+                                std::to_string(qd.size()) + ")");
+}
+
+}  // namespace detail
+
+/// out += scale · τ_f(q̇). No allocation. Sizes are checked before anything is read
+/// (std::invalid_argument).
+template <class T, int N, class Dqd>
+inline void add_friction_torque(const JointFriction<T, N>& friction,
+                                const Eigen::MatrixBase<Dqd>& qd,
+                                const T& scale,
+                                JointVector<T, N>& out) {
+  detail::check_friction(friction, qd);
+  if (out.size() != qd.size())
+    throw std::invalid_argument("conga::dynamics::friction: the output has " +
+                                std::to_string(out.size()) + " entries, q̇ has " +
+                                std::to_string(qd.size()));
+  detail::add_friction_unchecked(friction, qd.derived(), scale, out);
+}
+
 /// τ_f(q̇) as a new vector (allocates only for a run-time sized chain).
-template <class T, int N>
+template <class T, int N, class Dqd>
 inline JointVector<T, N> friction_torque(const JointFriction<T, N>& friction,
-                                         const std::type_identity_t<JointVector<T, N>>& qd) {
+                                         const Eigen::MatrixBase<Dqd>& qd) {
+  detail::check_friction(friction, qd);
   JointVector<T, N> out = JointVector<T, N>::Zero(qd.size());
-  add_friction_torque(friction, qd, T(1), out);
+  detail::add_friction_unchecked(friction, qd.derived(), T(1), out);
   return out;
 }
 

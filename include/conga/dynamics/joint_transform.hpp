@@ -8,6 +8,7 @@
 #include "conga/dynamics/data.hpp"
 #include "conga/dynamics/model.hpp"
 #include "conga/dynamics/sin_cos.hpp"
+#include "conga/dynamics/status.hpp"
 
 namespace conga::dynamics {
 namespace detail {
@@ -34,47 +35,22 @@ template <class T, int N>
   }
 }
 
-/// Every joint-space input of a public algorithm passes here: a run-time sized argument must
-/// match the model (fixed sizes are checked by the type system) and every entry must be finite,
-/// else std::invalid_argument names the argument and the entry. Costs N isfinite() tests — a few
-/// nanoseconds — and turns a NaN that would silently poison the outputs into a clear error.
-template <class T, int N>
-inline void check_input(const Model<T, N>& model, const JointVector<T, N>& x, const char* what) {
-  using std::isfinite;
-  if constexpr (N == Eigen::Dynamic) {
-    if (x.size() != model.dof())
-      throw std::invalid_argument(std::string("conga::dynamics: ") + what + " has " +
-                                  std::to_string(x.size()) + " entries, the model has " +
-                                  std::to_string(model.dof()) + " joints");
-  }
-  bool finite = true;
-  if constexpr (std::is_floating_point_v<T>) {
-    // x − x is 0 for finite x and NaN otherwise: one vectorised pass, no branch per entry.
-    T sum(0);
-    for (int i = 0; i < model.dof(); ++i) sum += x[i] - x[i];
-    finite = sum == T(0);
-  } else {
-    for (int i = 0; i < model.dof(); ++i) finite = finite && isfinite(x[i]);
-  }
-  if (!finite) {
-    for (int i = 0; i < model.dof(); ++i)
-      if (!isfinite(x[i]))
-        throw std::invalid_argument(std::string("conga::dynamics: ") + what + "[" +
-                                    std::to_string(i) + "] is not finite");
-  }
+template <class T, int N, class Q>
+inline void joint_transforms_unchecked(const Model<T, N>& model, Data<T, N>& data, const Q& q) {
+  for (int i = 0; i < model.dof(); ++i)
+    joint_transform(model, i, q[i], data.rotation[static_cast<std::size_t>(i)],
+                    data.translation[static_cast<std::size_t>(i)]);
 }
-
 }  // namespace detail
 
 /// Fill data.rotation / data.translation with parent_T_i(q_i) for all bodies.
-template <class T, int N>
+template <class T, int N, class Dq>
 inline void update_joint_transforms(const Model<T, N>& model,
                                     Data<T, N>& data,
-                                    const std::type_identity_t<JointVector<T, N>>& q) {
+                                    const Eigen::MatrixBase<Dq>& q) {
+  detail::check_data(model, data, "update_joint_transforms");
   detail::check_input(model, q, "q");
-  for (int i = 0; i < model.dof(); ++i)
-    detail::joint_transform(model, i, q[i], data.rotation[static_cast<std::size_t>(i)],
-                            data.translation[static_cast<std::size_t>(i)]);
+  detail::joint_transforms_unchecked(model, data, q);
 }
 
 }  // namespace conga::dynamics

@@ -8,30 +8,49 @@
 /// Gravity is the model's WORLD gravity turned into base axes (Model::gravity_in_base), and enters
 /// as a fictitious upward acceleration of the base (a_base = −g): the base pose is then correct by
 /// construction, however the base is tilted or rotated. The outputs are written to data.tau;
-/// nothing is allocated. A non-finite or wrongly sized input throws std::invalid_argument.
+/// nothing is allocated. A Data of another model, a wrongly sized or a non-finite input throws
+/// std::invalid_argument; the `try_` forms are noexcept and return a Status instead
+/// (status.hpp, docs/conventions.md §4).
 ///
-/// Pitfall: the returned reference IS data.tau. Copy it into a vector before the next call on the
-/// same Data (`rnea(m, d, ...) - gravity_torque(m, d, q)` subtracts data.tau from itself).
+/// Pitfall: the returned reference IS data.tau. Passing it back as an input is safe; holding it
+/// across another call on the same Data is not (`rnea(m, d, ...) - gravity_torque(m, d, q)`
+/// subtracts data.tau from itself): copy it into a vector first.
 #include <type_traits>
 
 #include "conga/dynamics/data.hpp"
 #include "conga/dynamics/external_wrench.hpp"
 #include "conga/dynamics/joint_transform.hpp"
 #include "conga/dynamics/model.hpp"
+#include "conga/dynamics/status.hpp"
 
 namespace conga::dynamics {
 namespace detail {
+
+/// "No q̇ / q̈" for rnea_sweep's pointer arguments (a typed null: nullptr deduces no vector type).
+template <class T, int N>
+constexpr const JointVector<T, N>* no_joint_vector() noexcept {
+  return nullptr;
+}
 
 /// One RNEA sweep in body frames with spatial quantities as (angular, linear) 3-vector pairs.
 /// kVelocity / kAcceleration drop the q̇ and q̈ terms at compile time, so g(q) costs a third of
 /// a full rnea. kTransformsReady: data.rotation/translation already hold the transforms of q
 /// (forward dynamics computes them once for both of its passes).
-template <bool kVelocity, bool kAcceleration, bool kTransformsReady = false, class T, int N>
+/// Inputs are read in the forward pass and data.tau is written in the backward pass only, so an
+/// input may be data.tau itself. No checks: the public entry points run them first.
+template <bool kVelocity,
+          bool kAcceleration,
+          bool kTransformsReady = false,
+          class T,
+          int N,
+          class Q,
+          class Qd = JointVector<T, N>,
+          class Qdd = JointVector<T, N>>
 inline const JointVector<T, N>& rnea_sweep(const Model<T, N>& model,
                                            Data<T, N>& data,
-                                           const std::type_identity_t<JointVector<T, N>>& q,
-                                           const std::type_identity_t<JointVector<T, N>>* qd,
-                                           const std::type_identity_t<JointVector<T, N>>* qdd,
+                                           const Q& q,
+                                           const Qd* qd,
+                                           const Qdd* qdd,
                                            const std::type_identity_t<ExternalWrench<T>>* ext) {
   const int n = model.dof();
   // Base: at rest, accelerating upwards at −g (gravity in base axes).
@@ -146,39 +165,105 @@ inline const JointVector<T, N>& rnea_sweep(const Model<T, N>& model,
 
 /// τ = M(q) q̈ + C(q, q̇) q̇ + g(q) − Jᵀ w_ext, into data.tau (also returned).
 /// Units: rad, rad/s, rad/s² (m, m/s, m/s² for prismatic joints) → N·m (N).
-template <class T, int N>
+template <class T, int N, class Dq, class Dqd, class Dqdd>
 inline const JointVector<T, N>& rnea(const Model<T, N>& model,
                                      Data<T, N>& data,
-                                     const std::type_identity_t<JointVector<T, N>>& q,
-                                     const std::type_identity_t<JointVector<T, N>>& qd,
-                                     const std::type_identity_t<JointVector<T, N>>& qdd,
+                                     const Eigen::MatrixBase<Dq>& q,
+                                     const Eigen::MatrixBase<Dqd>& qd,
+                                     const Eigen::MatrixBase<Dqdd>& qdd,
                                      const ExternalWrench<T>* external_wrench = nullptr) {
+  detail::check_data(model, data, "rnea");
   detail::check_input(model, q, "q");
   detail::check_input(model, qd, "qd");
   detail::check_input(model, qdd, "qdd");
-  return detail::rnea_sweep<true, true>(model, data, q, &qd, &qdd, external_wrench);
+  detail::check_wrench(external_wrench);
+  return detail::rnea_sweep<true, true>(model, data, q.derived(), &qd.derived(), &qdd.derived(),
+                                        external_wrench);
+}
+
+/// rnea without exceptions, for the control path: data.tau holds τ when the result is
+/// Status::ok and zeros otherwise.
+template <class T, int N, class Dq, class Dqd, class Dqdd>
+[[nodiscard]] inline Status try_rnea(const Model<T, N>& model,
+                                     Data<T, N>& data,
+                                     const Eigen::MatrixBase<Dq>& q,
+                                     const Eigen::MatrixBase<Dqd>& qd,
+                                     const Eigen::MatrixBase<Dqdd>& qdd,
+                                     const ExternalWrench<T>* external_wrench = nullptr) noexcept {
+  const Status s =
+      detail::first_failure({detail::data_status(model, data), detail::input_status(model, q),
+                             detail::input_status(model, qd), detail::input_status(model, qdd),
+                             detail::wrench_status(external_wrench)});
+  if (s != Status::ok) {
+    data.tau.setZero();
+    return s;
+  }
+  detail::rnea_sweep<true, true>(model, data, q.derived(), &qd.derived(), &qdd.derived(),
+                                 external_wrench);
+  return Status::ok;
 }
 
 /// Gravity torques g(q) = rnea(q, 0, 0), into data.tau.
-template <class T, int N>
+template <class T, int N, class Dq>
 inline const JointVector<T, N>& gravity_torque(const Model<T, N>& model,
                                                Data<T, N>& data,
-                                               const std::type_identity_t<JointVector<T, N>>& q) {
+                                               const Eigen::MatrixBase<Dq>& q) {
+  detail::check_data(model, data, "gravity_torque");
   detail::check_input(model, q, "q");
-  return detail::rnea_sweep<false, false>(model, data, q, nullptr, nullptr, nullptr);
+  return detail::rnea_sweep<false, false>(model, data, q.derived(), detail::no_joint_vector<T, N>(),
+                                          detail::no_joint_vector<T, N>(), nullptr);
+}
+
+/// gravity_torque without exceptions: data.tau holds g(q) on Status::ok, zeros otherwise.
+template <class T, int N, class Dq>
+[[nodiscard]] inline Status try_gravity_torque(const Model<T, N>& model,
+                                               Data<T, N>& data,
+                                               const Eigen::MatrixBase<Dq>& q) noexcept {
+  const Status s =
+      detail::first_failure({detail::data_status(model, data), detail::input_status(model, q)});
+  if (s != Status::ok) {
+    data.tau.setZero();
+    return s;
+  }
+  detail::rnea_sweep<false, false>(model, data, q.derived(), detail::no_joint_vector<T, N>(),
+                                   detail::no_joint_vector<T, N>(), nullptr);
+  return Status::ok;
 }
 
 /// Nonlinear effects C(q, q̇) q̇ + g(q) (− Jᵀ w_ext if given) = rnea(q, q̇, 0), into data.tau.
-template <class T, int N>
+template <class T, int N, class Dq, class Dqd>
 inline const JointVector<T, N>& nonlinear_effects(
     const Model<T, N>& model,
     Data<T, N>& data,
-    const std::type_identity_t<JointVector<T, N>>& q,
-    const std::type_identity_t<JointVector<T, N>>& qd,
+    const Eigen::MatrixBase<Dq>& q,
+    const Eigen::MatrixBase<Dqd>& qd,
     const ExternalWrench<T>* external_wrench = nullptr) {
+  detail::check_data(model, data, "nonlinear_effects");
   detail::check_input(model, q, "q");
   detail::check_input(model, qd, "qd");
-  return detail::rnea_sweep<true, false>(model, data, q, &qd, nullptr, external_wrench);
+  detail::check_wrench(external_wrench);
+  return detail::rnea_sweep<true, false>(model, data, q.derived(), &qd.derived(),
+                                         detail::no_joint_vector<T, N>(), external_wrench);
+}
+
+/// nonlinear_effects without exceptions: data.tau holds the result on Status::ok, zeros otherwise.
+template <class T, int N, class Dq, class Dqd>
+[[nodiscard]] inline Status try_nonlinear_effects(
+    const Model<T, N>& model,
+    Data<T, N>& data,
+    const Eigen::MatrixBase<Dq>& q,
+    const Eigen::MatrixBase<Dqd>& qd,
+    const ExternalWrench<T>* external_wrench = nullptr) noexcept {
+  const Status s = detail::first_failure(
+      {detail::data_status(model, data), detail::input_status(model, q),
+       detail::input_status(model, qd), detail::wrench_status(external_wrench)});
+  if (s != Status::ok) {
+    data.tau.setZero();
+    return s;
+  }
+  detail::rnea_sweep<true, false>(model, data, q.derived(), &qd.derived(),
+                                  detail::no_joint_vector<T, N>(), external_wrench);
+  return Status::ok;
 }
 
 }  // namespace conga::dynamics
