@@ -26,3 +26,23 @@ TEST(EndEffectorDistanceResidual, ValueAndJacobian) {
 
 }  // namespace
 }  // namespace conga
+
+namespace conga {
+namespace {
+// Issue 15: a value or Jacobian of the wrong size was written past its end (no size check on the
+// residual's call operator).
+TEST(EndEffectorDistanceResidual, WrongOutputSizesThrowBeforeWriting) {
+  const auto system = test::panda_system();
+  auto ws = cdts::make_workspace(system);
+  const cdts::EndEffectorDistanceResidual keep_apart(ws, 0.3);
+  const Eigen::VectorXd q = Eigen::VectorXd::Zero(14);
+  Eigen::VectorXd empty(0);
+  Eigen::VectorXd r(1);
+  Eigen::MatrixXd narrow(1, 13);
+  EXPECT_THROW(keep_apart(q, empty, static_cast<Eigen::MatrixXd*>(nullptr)), std::invalid_argument);
+  EXPECT_THROW(keep_apart(q, r, &narrow), std::invalid_argument);
+  Eigen::MatrixXd J(1, 14);
+  EXPECT_TRUE(keep_apart(q, r, &J));
+}
+}  // namespace
+}  // namespace conga

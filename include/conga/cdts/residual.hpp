@@ -92,9 +92,19 @@ class Residual {
   [[nodiscard]] const SharedWorkspace<T, N1, N2>& workspace() const noexcept { return workspace_; }
 
   /// Value (and Jacobian if J_r_q is not null) at q = [q1; q2]. `r` must have rows() entries and
-  /// *J_r_q be rows() × dof(). Returns false if any entry is not finite.
+  /// *J_r_q be rows() × dof(), else std::invalid_argument before anything is written (a
+  /// programming error, docs/conventions.md §4). Returns false if any entry is not finite.
   template <class Q, class R, class J>
   bool operator()(const Eigen::MatrixBase<Q>& q, R&& r, J* J_r_q) const {
+    if (r.size() != rows() ||
+        (J_r_q != nullptr && (J_r_q->rows() != rows() || J_r_q->cols() != workspace_->dof())))
+      throw std::invalid_argument(
+          "conga::cdts residual: expected a value of " + std::to_string(rows()) +
+          " rows and a Jacobian of " + std::to_string(rows()) + " x " +
+          std::to_string(workspace_->dof()) + ", got " + std::to_string(r.size()) +
+          (J_r_q != nullptr
+               ? " and " + std::to_string(J_r_q->rows()) + " x " + std::to_string(J_r_q->cols())
+               : std::string()));
     workspace_->set_configuration(q);
     static_cast<const Derived&>(*this).evaluate(*workspace_, r, J_r_q);
     return r.allFinite() && residual_detail::finite(J_r_q);
