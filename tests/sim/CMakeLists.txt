@@ -18,3 +18,10 @@ endfunction()
 # The ten-second hold, and an hour of random pushes on experiment D (CONGA_SOAK_SECONDS overrides).
 conga_add_long_test(sim_rigid_plate_plant_long_test rigid_plate_plant_long_test.cpp 600)
 conga_add_long_test(sim_plate_balance_soak_test plate_balance_soak_test.cpp 3600)
+
+# MuJoCo as a second plant (component conga::mujoco): built only when the component is.
+if(TARGET conga::mujoco)
+  foreach(name mujoco_mjcf mujoco_model)
+    conga_add_test(sim_${name}_test SOURCES ${name}_test.cpp LIBS conga::mujoco)
+  endforeach()
+endif()
