@@ -1,5 +1,6 @@
 #include "conga/mujoco/mjcf.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -86,14 +87,15 @@ std::string capsule_element(const std::string& name,
                             const Motor<double>& in_body,
                             const robots::PandaCapsule& c,
                             int contype,
-                            int conaffinity) {
+                            int conaffinity,
+                            const std::string& extra) {
   const Matrix3 R = to_quaternion(in_body).normalized().toRotationMatrix();
   const Vector3 t = translation_vector(in_body);
   const Vector3 p1 = R * Vector3(c.p1[0], c.p1[1], c.p1[2]) + t;
   const Vector3 p2 = R * Vector3(c.p2[0], c.p2[1], c.p2[2]) + t;
   return "<geom name=\"" + name + "\" type=\"capsule\" fromto=\"" + vec(p1) + " " + vec(p2) +
          "\" size=\"" + number(c.radius) + "\" contype=\"" + std::to_string(contype) +
-         "\" conaffinity=\"" + std::to_string(conaffinity) + "\"/>";
+         "\" conaffinity=\"" + std::to_string(conaffinity) + "\"" + extra + "/>";
 }
 
 void add_capsules(std::ostringstream& xml,
@@ -101,13 +103,14 @@ void add_capsules(std::ostringstream& xml,
                   std::string_view body,
                   const Motor<double>& in_body,
                   int contype,
-                  int conaffinity) {
+                  int conaffinity,
+                  const std::string& extra = "") {
   int k = 0;
   for (const robots::PandaCapsule& c : robots::franka_panda_capsules)
     if (c.body == body)
       xml << capsule_element(
                  prefix + "_" + std::string(body.substr(6)) + "_capsule" + std::to_string(k++),
-                 in_body, c, contype, conaffinity)
+                 in_body, c, contype, conaffinity, extra)
           << "\n";
 }
 
@@ -164,7 +167,7 @@ void add_arm(std::ostringstream& xml,
           << (left ? "1" : "-1") << " 0\" limited=\"true\" range=\"0 " << number(finger_range)
           << "\"/>\n";
       add_capsules(xml, prefix, left ? "panda_leftfinger" : "panda_rightfinger",
-                   identity_motor<double>(), finger_bit, plate_bit);
+                   identity_motor<double>(), finger_bit, plate_bit, " class=\"grip\"");
       xml << "</body>\n";
     }
   } else {
@@ -233,7 +236,17 @@ std::string dual_panda_mjcf(const robots::DualArmRig<double, 7, 7>& rig, const S
       << "\" integrator=\"Euler\" cone=\"elliptic\" impratio=\"10\">\n";
   xml << "<flag contact=\"" << (o.contacts ? "enable" : "disable") << "\"/>\n</option>\n";
   xml << "<default><joint armature=\"0\" damping=\"0\" frictionloss=\"0\"/>"
-         "<geom contype=\"0\" conaffinity=\"0\" condim=\"3\"/></default>\n";
+         "<geom contype=\"0\" conaffinity=\"0\" condim=\"3\"/>\n";
+  // Finger–tab contacts. MuJoCo's contacts are soft, with a stiffness proportional to the
+  // contact's effective mass, here the 15 g finger: with the defaults (time constant 0.02 s,
+  // impedance 0.9–0.95) a 70 N grip pushed the fingers 15 mm into the tab within 20 ms and
+  // the plate slid out. A time constant of 4 Δt and an impedance of 0.99–0.999 make the contact
+  // stiff enough for the grip (penetration ≈ 0.1 mm) and friction nearly hard; condim 4 adds
+  // torsional friction about the contact normal.
+  xml << "<default class=\"grip\"><geom condim=\"4\" friction=\"" << number(g.friction)
+      << " 0.005 0.0001\" solref=\"" << number(4.0 * o.time_step)
+      << " 1\" solimp=\"0.99 0.999 0.001\"/><equality solref=\"" << number(4.0 * o.time_step)
+      << " 1\" solimp=\"0.99 0.999 0.001\"/></default>\n</default>\n";
   xml << "<worldbody>\n";
   if (o.with_table) {
     xml << "<geom name=\"table\" type=\"box\" pos=\"" << vec(rig.table.center) << "\" size=\""
@@ -266,11 +279,19 @@ std::string dual_panda_mjcf(const robots::DualArmRig<double, 7, 7>& rig, const S
           << pose_attributes(at, in_plate.normalized()) << " size=\""
           << vec(0.5 * Vector3(g.tab_width, g.tab_thickness, g.plate_top - g.tab_top))
           << "\" contype=\"" << plate_bit << "\" conaffinity=\"" << finger_bit
-          << "\" condim=\"4\" friction=\"" << number(g.friction) << " 0.005 0.0001\"/>\n";
+          << "\" class=\"grip\"/>\n";
     }
     xml << "</body>\n";
   }
   xml << "</worldbody>\n";
+  if (o.with_table) {
+    // Link 1's capsule reaches down to the base plate (z from 0 to 0.283 in link 0, radius
+    // 0.09): it overlaps the table top at every posture, by design of franka_ros' model.
+    xml << "<contact>\n";
+    for (int a = 1; a <= o.arms; ++a)
+      xml << "<exclude body1=\"world\" body2=\"arm" << a << "_link1\"/>\n";
+    xml << "</contact>\n";
+  }
   xml << "<actuator>\n";
   for (int a = 1; a <= o.arms; ++a) {
     const Chain<double, 7>& arm = a == 1 ? rig.arm1 : rig.arm2;
@@ -284,8 +305,8 @@ std::string dual_panda_mjcf(const robots::DualArmRig<double, 7, 7>& rig, const S
     if (o.finger_joints)
       for (const char* side : {"left", "right"})
         xml << "<motor name=\"arm" << a << "_grip_" << side << "\" joint=\"arm" << a << "_finger_"
-            << side << "\" gear=\"1\" ctrllimited=\"true\" ctrlrange=\"-" << number(g.grip_force)
-            << " 0\"/>\n";
+            << side << "\" gear=\"1\" ctrllimited=\"true\" ctrlrange=\"-"
+            << number(std::max(g.grip_force, 1e-9)) << " 0\"/>\n";  // MuJoCo refuses an empty range
   }
   xml << "</actuator>\n";
   if (o.finger_joints) {
@@ -293,7 +314,7 @@ std::string dual_panda_mjcf(const robots::DualArmRig<double, 7, 7>& rig, const S
     // opening equals the left's, so a pinched tab stays centred in the hand.
     xml << "<equality>\n";
     for (int a = 1; a <= o.arms; ++a)
-      xml << "<joint joint1=\"arm" << a << "_finger_left\" joint2=\"arm" << a
+      xml << "<joint class=\"grip\" joint1=\"arm" << a << "_finger_left\" joint2=\"arm" << a
           << "_finger_right\" polycoef=\"0 1 0 0 0\"/>\n";
     xml << "</equality>\n";
   }

@@ -21,7 +21,11 @@ conga_add_long_test(sim_plate_balance_soak_test plate_balance_soak_test.cpp 3600
 
 # MuJoCo as a second plant (component conga::mujoco): built only when the component is.
 if(TARGET conga::mujoco)
-  foreach(name mujoco_mjcf mujoco_model)
+  foreach(name mujoco_mjcf mujoco_model mujoco_plant)
     conga_add_test(sim_${name}_test SOURCES ${name}_test.cpp LIBS conga::mujoco)
   endforeach()
+endif()
+if(TARGET conga::mujoco)
+  # Experiment D on MuJoCo and on our plant (the controller's translation unit, ~35 s to build).
+  conga_add_test(sim_mujoco_plant_run_test SOURCES mujoco_plant_run_test.cpp LIBS conga::mujoco)
 endif()
