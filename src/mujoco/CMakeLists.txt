@@ -31,7 +31,7 @@ add_library(conga::mujoco ALIAS conga_mujoco)
 set_target_properties(conga_mujoco PROPERTIES EXPORT_NAME mujoco POSITION_INDEPENDENT_CODE ON)
 # Public: <conga/mujoco/model.hpp> hands out mjModel/mjData, so users include <mujoco/mujoco.h>.
 target_include_directories(conga_mujoco SYSTEM PUBLIC $<BUILD_INTERFACE:${CONGA_MUJOCO_INCLUDE_DIR}>)
-target_link_libraries(conga_mujoco PUBLIC conga::conga ${CONGA_MUJOCO_LIBRARY})
+target_link_libraries(conga_mujoco PUBLIC conga::sim ${CONGA_MUJOCO_LIBRARY})
 conga_target_warnings(conga_mujoco)
 message(STATUS "conga: mujoco component with MuJoCo ${CONGA_MUJOCO_VERSION} (${CONGA_MUJOCO_LIBRARY})")
 

@@ -143,7 +143,8 @@ PlantStatus MujocoPlant::reset(const sim::DualVector& q, const sim::DualVector& 
           (plate.orientation.conjugate() * hand_[i].orientation).normalized();
     }
   }
-  noise_.seed(options_.noise_seed);
+  noise_engine_.seed(options_.noise_seed);
+  noise_.reset();
   measure();
   was_reset_ = true;
   return status_ = PlantStatus::ok;
@@ -201,10 +202,10 @@ void MujocoPlant::measure() {
   measured_qd_ = qd_;
   if (options_.position_noise_std > 0.0)
     for (int j = 0; j < sim::dual_arm_dof; ++j)
-      measured_q_[j] += options_.position_noise_std * noise_.next();
+      measured_q_[j] += options_.position_noise_std * noise_(noise_engine_);
   if (options_.velocity_noise_std > 0.0)
     for (int j = 0; j < sim::dual_arm_dof; ++j)
-      measured_qd_[j] += options_.velocity_noise_std * noise_.next();
+      measured_qd_[j] += options_.velocity_noise_std * noise_(noise_engine_);
 }
 
 sim::Pose MujocoPlant::plate_pose() const {

@@ -20,6 +20,7 @@
 #include <array>
 #include <cstdint>
 #include <optional>
+#include <random>
 #include <vector>
 
 #include "conga/mujoco/mjcf.hpp"
@@ -116,7 +117,8 @@ class MujocoPlant final : public sim::Plant {
   bool was_reset_ = false;
   sim::PlantStatus status_ = sim::PlantStatus::not_reset;
   sim::PlantCounters counters_;
-  sim::plant_detail::GaussianSource noise_;
+  std::mt19937_64 noise_engine_{1};
+  std::normal_distribution<double> noise_;
   std::vector<Scheduled> disturbances_;
 };
 
