@@ -32,6 +32,7 @@ packages=(
   time              # /usr/bin/time -v for scripts/measure_compile_time.sh
   gnuplot-nox       # the plate demo's plots (balance_plate --plots), PNG through pngcairo
   ffmpeg            # the plate demo's video (balance_plate --video); PNG frames without it
+  libmujoco-dev     # MuJoCo 2.2.2, the second plant (component conga::mujoco, --plant mujoco)
 )
 
 missing=()
