@@ -3,7 +3,7 @@
 // one arm yields and the other adapts while the plate stays level.
 //
 //   balance_plate [--duration 6] [--push 1 20 0 0 3 0.5] [--csv run.csv] [--json run.json]
-//                 [--plots plots/] [--video run.mp4] [--realtime-check]
+//                 [--plots plots/] [--video run.mp4] [--realtime-check] [--plant own|mujoco]
 //
 // Exit status: 0 the run completed and the claims hold, 1 a claim failed or the run aborted,
 // 2 bad arguments, 3 an output could not be written, 4 --realtime-check found an MPC tick over
@@ -20,6 +20,10 @@
 #include <conga/sim/plate_balance_run.hpp>
 #include <conga/sim/plate_grasp_configuration.hpp>
 #include <conga/sim/rigid_plate_plant.hpp>
+#if defined(CONGA_EXAMPLES_HAVE_MUJOCO)
+#include <conga/mujoco/mujoco_plant.hpp>
+#endif
+#include <memory>
 
 #include "balance_plate/options.hpp"
 #include "balance_plate/plots.hpp"
@@ -42,7 +46,7 @@ void write_summary(const std::string& path, const balance_plate::Options& o,
   j.begin_object();
   j.member("experiment", "D: balancing a plate (paper section IV-D, eq. 26)");
   j.member("completed", !run.aborted).member("message", run.message);
-  j.member("plant_status", sim::to_string(run.status));
+  j.member("plant", o.plant).member("plant_status", sim::to_string(run.status));
   j.member("simulated_seconds", run.simulated_seconds);
   j.member("hold_max_tilt_deg", m.hold_max_tilt_deg).member("push_max_tilt_deg", m.push_max_tilt_deg);
   j.member("tilt_1s_after_push_deg", m.tilt_1s_after_push_deg);
@@ -87,12 +91,37 @@ int main(int argc, char** argv) {
   }
   const auto rig = robots::dual_panda_rig();
   const sim::DualVector q0 = sim::plate_grasp_configuration(rig);
-  sim::RigidPlatePlantOptions plant_options;
-  plant_options.noise_seed = o.seed;
-  plant_options.position_noise_std = o.noise;
-  plant_options.velocity_noise_std = 10.0 * o.noise;
-  plant_options.plate.mass = o.plate_mass;
-  sim::RigidPlatePlant plant(plant_options, rig);
+  sim::PlateParameters plate_parameters;
+  plate_parameters.mass = o.plate_mass;
+  std::unique_ptr<sim::Plant> plant_storage;
+  if (o.plant == "mujoco") {
+#if defined(CONGA_EXAMPLES_HAVE_MUJOCO)
+    mujoco::MujocoPlantOptions mujoco_options;
+    mujoco_options.noise_seed = o.seed;
+    mujoco_options.position_noise_std = o.noise;
+    mujoco_options.velocity_noise_std = 10.0 * o.noise;
+    mujoco_options.scene.plate = plate_parameters;
+    mujoco_options.scene.grasp_configuration = q0;
+    try {
+      plant_storage = std::make_unique<mujoco::MujocoPlant>(mujoco_options, rig);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "balance_plate: %s\n", e.what());
+      return 2;
+    }
+#else
+    std::fprintf(stderr, "balance_plate: this build has no MuJoCo plant (component conga::mujoco; "
+                         "Debian: libmujoco-dev), so no --plant mujoco\n");
+    return 2;
+#endif
+  } else {
+    sim::RigidPlatePlantOptions plant_options;
+    plant_options.noise_seed = o.seed;
+    plant_options.position_noise_std = o.noise;
+    plant_options.velocity_noise_std = 10.0 * o.noise;
+    plant_options.plate = plate_parameters;
+    plant_storage = std::make_unique<sim::RigidPlatePlant>(plant_options, rig);
+  }
+  sim::Plant& plant = *plant_storage;
   sim::PlateBalanceParameters parameters;
   parameters.plate_mass = o.plate_mass;
   sim::PlateBalanceController controller(rig, q0, parameters);
@@ -107,9 +136,10 @@ int main(int argc, char** argv) {
   std::vector<balance_plate::Frame> frames;
   if (!o.video.empty()) frames.reserve(static_cast<std::size_t>(o.duration * balance_plate::frames_per_second) + 2);
 #endif
-  std::printf("balance_plate: lift %.0f cm, hold, %s; %.1f s simulated at 1 kHz, MPC at 100 Hz\n",
+  std::printf("balance_plate: lift %.0f cm, hold, %s; %.1f s simulated at 1 kHz, MPC at 100 Hz, on %s\n",
               100.0 * controller.parameters().lift_height,
-              o.push ? "push on one hand" : "no push", o.duration);
+              o.push ? "push on one hand" : "no push", o.duration,
+              o.plant == "mujoco" ? "MuJoCo (plate held by finger friction)" : "conga's own plant");
   const sim::PlateBalanceRun run = sim::run_plate_balance(
       plant, controller, q0, settings,
       [&]([[maybe_unused]] const sim::PlateBalanceSample& s) {
@@ -183,7 +213,7 @@ int main(int argc, char** argv) {
     }
     if (!o.video.empty()) {
 #if defined(CONGA_EXAMPLES_HAVE_RENDER)
-      const sim::PlateParameters& plate = plant_options.plate;
+      const sim::PlateParameters& plate = plate_parameters;
       const std::string where = balance_plate::write_video(
           o.video, rig, frames, Eigen::Vector3d(plate.length, plate.width, plate.thickness));
       std::printf("  wrote video %s (%zu frames)\n", where.c_str(), frames.size());

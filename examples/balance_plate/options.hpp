@@ -19,14 +19,17 @@ struct Options {
   double plate_mass = 1.0;  // [kg], the plant's and the controller's
   std::string json, csv, plots, video;
   bool realtime_check = false;
+  std::string plant = "own";  // "own" (conga's RigidPlatePlant) or "mujoco" (conga::mujoco)
 };
 
 inline const char* usage() {
   return "usage: balance_plate [--duration S] [--push HAND FX FY FZ START LENGTH | --no-push]\n"
          "                     [--seed N] [--noise STD] [--plate-mass KG] [--json PATH] [--csv PATH]\n"
-         "                     [--plots DIR] [--video PATH] [--realtime-check]\n"
+         "                     [--plots DIR] [--video PATH] [--realtime-check] [--plant own|mujoco]\n"
          "  HAND is 1, 2 or plate; forces in N (world axes), START and LENGTH in s.\n"
-         "  Default push: hand 1, (20, 0, 0) N at t = 3 s for 0.5 s.\n";
+         "  Default push: hand 1, (20, 0, 0) N at t = 3 s for 0.5 s.\n"
+         "  --plant mujoco runs on MuJoCo, the plate held by the fingers' friction (needs a build\n"
+         "  with the conga::mujoco component).\n";
 }
 
 inline double number(const std::string& text, const char* what) {
@@ -94,6 +97,10 @@ inline Options parse(int argc, char** argv) {
       o.plots = path();
     } else if (opt == "--video") {
       o.video = path();
+    } else if (opt == "--plant") {
+      o.plant = next();
+      if (o.plant != "own" && o.plant != "mujoco")
+        throw std::invalid_argument("--plant is own or mujoco, not '" + o.plant + "'");
     } else if (opt == "--realtime-check") {
       o.realtime_check = true;
     } else {
