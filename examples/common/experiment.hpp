@@ -9,6 +9,7 @@
 
 #include <conga/algebra/eigen.hpp>
 #include <conga/cdts.hpp>
+#include <conga/optim/joint_change_residual.hpp>
 #include <conga/optim/problem.hpp>
 #include <conga/optim/solver.hpp>
 #include <conga/robots.hpp>
@@ -80,15 +81,6 @@ inline optim::Summary solve(SolverBackend backend,
   return solver.solve(problem, q);
 }
 
-/// A residual that keeps q close to q0: r = q − q0, J = I (minimal joint change, eq. 23 pattern).
-inline auto joint_change_residual(const Configuration& q0) {
-  return [q0](const Configuration& q, optim::ValueRef r, optim::JacobianRef<14>* J) {
-    r = q - q0;
-    if (J != nullptr) J->setIdentity();
-    return true;
-  };
-}
-
 /// The pattern of eq. 23 that experiments A and C share: min ½‖q − q0‖² subject to
 /// constraint(q) = 0 (`rows` rows), with the joint limits as bounds.
 template <class Constraint>
@@ -98,7 +90,7 @@ Problem minimal_change_problem(const System& system,
                                const Constraint& constraint,
                                const std::string& name) {
   Problem problem;
-  problem.add_residual(14, joint_change_residual(q0), 1.0, "joint change");
+  problem.add_residual(optim::JointChangeResidual<14>(q0), 1.0, "joint change");
   problem.add_constraint(rows, constraint, name);
   problem.set_bounds(system.lower_limits(), system.upper_limits());
   return problem;

@@ -102,9 +102,9 @@ inline ReachCircleExperiment solve_reach_circle(
   const cdts::ContainmentResidual on_circle(workspace, C);
 
   Problem problem;
-  problem.add_residual(keep_relative.rows(), keep_relative, 1.0, "log(M~r(q0) Mr(q))");
+  problem.add_residual(keep_relative, 1.0, "log(M~r(q0) Mr(q))");
   if (regularisation > 0)
-    problem.add_residual(14, joint_change_residual(q0), regularisation, "joint change");
+    problem.add_residual(optim::JointChangeResidual<14>(q0), regularisation, "joint change");
   problem.add_constraint(on_circle.rows(), on_circle, "C x P");
   problem.set_bounds(system.lower_limits(), system.upper_limits());
 

@@ -87,14 +87,14 @@ inline Problem reach_plane_problem(const System& system, const PlaneTask& task, 
   Problem problem;
   if (cooperative) {
     const cdts::ContainmentResidual pair_on_plane(workspace, plane_opns);
-    problem.add_residual(pair_on_plane.rows(), pair_on_plane, 1.0, "plane x P");
+    problem.add_residual(pair_on_plane, 1.0, "plane x P");
   } else {
     const cdts::PrimitiveReachingResidual arm1_on_plane(workspace, cdts::Motion::arm1, plane_opns,
                                                         origin<double>());
     const cdts::PrimitiveReachingResidual arm2_on_plane(workspace, cdts::Motion::arm2, plane_opns,
                                                         origin<double>());
-    problem.add_residual(arm1_on_plane.rows(), arm1_on_plane, 1.0, "plane ^ X1");
-    problem.add_residual(arm2_on_plane.rows(), arm2_on_plane, 1.0, "plane ^ X2");
+    problem.add_residual(arm1_on_plane, 1.0, "plane ^ X1");
+    problem.add_residual(arm2_on_plane, 1.0, "plane ^ X2");
   }
   problem.set_bounds(system.lower_limits(), system.upper_limits());
   return problem;

@@ -8,6 +8,7 @@
 #include "conga/optim/ilqr.hpp"
 #include "conga/optim/ilqr_options.hpp"
 #include "conga/optim/ilqr_summary.hpp"
+#include "conga/optim/joint_change_residual.hpp"
 #include "conga/optim/ocp_model.hpp"
 #include "conga/optim/options.hpp"
 #include "conga/optim/problem.hpp"

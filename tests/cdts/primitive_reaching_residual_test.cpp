@@ -65,3 +65,30 @@ TEST(PrimitiveReachingResidual, VanishesWhenTheEndEffectorLiesOnThePrimitive) {
 
 }  // namespace
 }  // namespace conga
+
+namespace conga {
+namespace {
+// Issue 15: the comment promised a default for the moved point (the frame origin e0); leaving it
+// out was a 30-line deduction error. It now gives the same residual as origin() written out.
+TEST(PrimitiveReachingResidual, MovedPointDefaultsToTheFrameOrigin) {
+  std::mt19937 rng(17);
+  const auto system = test::panda_system();
+  auto ws = cdts::make_workspace(system);
+  const Plane<double> table = plane(std::array<double, 3>{0.1, -0.2, 1.0}, 1.2);
+  const cdts::PrimitiveReachingResidual implicit(ws, cdts::Motion::arm1, table);
+  const cdts::PrimitiveReachingResidual explicit_origin(ws, cdts::Motion::arm1, table,
+                                                        origin<double>());
+  const cdts::PrimitiveReachingResidual screw(ws, cdts::Motion::absolute, table,
+                                              cdts::Chart::screw);
+  static_assert(std::is_same_v<decltype(implicit), decltype(explicit_origin)>);
+  static_assert(std::is_same_v<decltype(screw), decltype(explicit_origin)>);
+  const auto q = test::random_configuration(rng, system);
+  Eigen::VectorXd a(implicit.rows()), b(implicit.rows());
+  Eigen::MatrixXd Ja(implicit.rows(), 14), Jb(implicit.rows(), 14);
+  ASSERT_TRUE(implicit(q, a, &Ja));
+  ASSERT_TRUE(explicit_origin(q, b, &Jb));
+  EXPECT_EQ(a, b);
+  EXPECT_EQ(Ja, Jb);
+}
+}  // namespace
+}  // namespace conga

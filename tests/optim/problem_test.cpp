@@ -153,3 +153,23 @@ TEST(Problem, CheckStartNamesWhatIsWrong) {
 
 }  // namespace
 }  // namespace conga::optim
+
+namespace conga::optim {
+namespace {
+// A term that knows its row count (cdts residuals, JointChangeResidual) is added without
+// repeating it.
+TEST(Problem, AddResidualTakesTheRowCountFromTheTerm) {
+  struct Pair {
+    static constexpr int rows() { return 2; }
+    void operator()(const Vector<3>& q, ValueRef r, JacobianRef<3>*) const { r = q.head<2>(); }
+  };
+  Problem<3> p;
+  EXPECT_EQ(p.add_residual(Pair{}, 2.0, "pair"), 0);
+  EXPECT_EQ(p.add_constraint(Pair{}, "pair"), 0);
+  EXPECT_EQ(p.num_residual_rows(), 2);
+  EXPECT_EQ(p.num_constraint_rows(), 2);
+  EXPECT_EQ(p.residual_terms()[0].weight, 2.0);
+  EXPECT_EQ(p.residual_terms()[0].name, "pair");
+}
+}  // namespace
+}  // namespace conga::optim

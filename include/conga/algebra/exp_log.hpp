@@ -35,7 +35,10 @@ template <class T>
   return Motor<T>(detail::exp_screw(B.c, J_m_b));
 }
 
-/// Screw logarithm log(M) (hemisphere: scalar part ≥ 0); J_b_m (6×8) = ∂B/∂M.
+/// Screw logarithm: the HALF-ANGLE bivector B with M = exp(B) (not the twist θ·axis): a rotation
+/// by θ about the unit axis n gives the rotation part β = −(θ/2)·n on (e23, e31, e12), so
+/// |β| = θ/2, and a pure translation by t gives (e1∞, e2∞, e3∞) = −t/2. The twist that moves by
+/// M in unit time is 2·log(M). Hemisphere: scalar part ≥ 0. J_b_m (6×8) = ∂B/∂M.
 template <class T>
 [[nodiscard]] MotorBivector<T> log(const Motor<T>& M, Jacobian<T, 6, 8>* J_b_m = nullptr) {
   return MotorBivector<T>(detail::log_screw(M.c, J_b_m));

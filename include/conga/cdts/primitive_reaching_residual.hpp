@@ -39,6 +39,19 @@ class PrimitiveReachingResidual
     residual_detail::check_argument(moved, "PrimitiveReachingResidual", "the moved primitive X");
   }
 
+  static constexpr bool kMovedMayBeOrigin = Moved == masks::point || Moved == bit(blade::e0);
+
+  /// X = e0, the origin of the moving frame (the end effector's TCP for Motion::arm1/arm2): the
+  /// common case, so the moved point may be left out. Class template argument deduction then
+  /// picks Moved = the mask of `origin<T>()` (e0 alone, the cheapest), as writing origin<T>()
+  /// out does; an explicit Moved = masks::point works too.
+  PrimitiveReachingResidual(SharedWorkspace<T, N1, N2> workspace,
+                            Motion motion,
+                            const Multivector<T, Target>& target,
+                            Chart absolute_chart = Chart::decoupled) requires kMovedMayBeOrigin
+      : PrimitiveReachingResidual(
+            std::move(workspace), motion, target, origin<T>(), absolute_chart) {}
+
   template <class R, class J>
   void evaluate(Workspace& ws, R&& r, J* J_r_q) const {
     if (J_r_q != nullptr) {
@@ -67,5 +80,11 @@ PrimitiveReachingResidual(SharedWorkspace<T, N1, N2>,
                           const Multivector<T, Target>&,
                           const Multivector<T, Moved>&,
                           Rest...) -> PrimitiveReachingResidual<T, N1, N2, Target, Moved>;
+template <class T, int N1, int N2, Mask Target>
+PrimitiveReachingResidual(SharedWorkspace<T, N1, N2>, Motion, const Multivector<T, Target>&)
+    -> PrimitiveReachingResidual<T, N1, N2, Target, bit(blade::e0)>;
+template <class T, int N1, int N2, Mask Target>
+PrimitiveReachingResidual(SharedWorkspace<T, N1, N2>, Motion, const Multivector<T, Target>&, Chart)
+    -> PrimitiveReachingResidual<T, N1, N2, Target, bit(blade::e0)>;
 
 }  // namespace conga::cdts

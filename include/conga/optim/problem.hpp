@@ -14,6 +14,7 @@
 /// at run time. Residual and constraint row counts are always run-time values.
 #include <Eigen/Core>
 #include <cmath>
+#include <concepts>
 #include <functional>
 #include <limits>
 #include <stdexcept>
@@ -101,6 +102,18 @@ class Problem {
     return static_cast<int>(residuals_.size()) - 1;
   }
 
+  /// The same for a residual that knows its row count (`f.rows()`: every cdts residual,
+  /// JointChangeResidual): `problem.add_residual(reach)` instead of
+  /// `problem.add_residual(reach.rows(), reach)`.
+  template <class F>
+  requires requires(const std::decay_t<F>& f) {
+    { f.rows() } -> std::convertible_to<int>;
+  }
+  int add_residual(F&& f, double weight = 1.0, std::string name = {}) {
+    const int rows = static_cast<int>(f.rows());
+    return add_residual(rows, std::forward<F>(f), weight, std::move(name));
+  }
+
   /// Adds the equality constraint c(q) = 0 (`rows` scalar equations), same callable shape as
   /// `add_residual`. Returns the term's index among the constraint terms.
   template <class F>
@@ -109,6 +122,15 @@ class Problem {
     constraints_.push_back(make_term(rows, std::forward<F>(f), 1.0, std::move(name)));
     constraint_rows_ += rows;
     return static_cast<int>(constraints_.size()) - 1;
+  }
+  /// add_constraint for a term that knows its row count (`f.rows()`).
+  template <class F>
+  requires requires(const std::decay_t<F>& f) {
+    { f.rows() } -> std::convertible_to<int>;
+  }
+  int add_constraint(F&& f, std::string name = {}) {
+    const int rows = static_cast<int>(f.rows());
+    return add_constraint(rows, std::forward<F>(f), std::move(name));
   }
 
   /// Box limits lower ≤ q ≤ upper (±infinity for an unbounded side). Checked by the solver.
