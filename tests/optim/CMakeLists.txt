@@ -8,3 +8,6 @@ conga_add_test(optim_ilqr_allocation_test SOURCES ilqr_allocation_test.cpp)
 if(TARGET conga::ceres)
   conga_add_test(optim_ceres_test SOURCES ceres_test.cpp LIBS conga::ceres)
 endif()
+# The installed checker <conga/testing/jacobian_tester.hpp> (include/conga/testing/ is not a test
+# module of tests/CMakeLists.txt yet; its test lives under tests/testing/ as the header's mirror).
+conga_add_test(testing_jacobian_tester_test SOURCES ${PROJECT_SOURCE_DIR}/tests/testing/jacobian_tester_test.cpp)
