@@ -5,7 +5,9 @@
 #         [-DCONGA_TEST_COMPONENTS="urdf;render"]
 #   cmake --build /tmp/consumer && /tmp/consumer/app
 #
-# .ci/run does exactly this. It is not part of conga's own build.
+# .ci/run does exactly this. It is not part of conga's own build. Building the project also
+# builds and RUNS the user guide's programs (docs/guide/examples/*.cpp, see guide_program below):
+# a guide program that fails to compile, link or run fails `cmake --build`.
 cmake_minimum_required(VERSION 3.25)
 project(conga_install_test LANGUAGES CXX)
 
@@ -46,6 +48,42 @@ if(CONGA_TEST_COMPONENTS)
     target_compile_definitions(app_components PRIVATE CONGA_TEST_HAS_${upper}=1)
   endforeach()
   target_compile_definitions(app_components PRIVATE CONGA_TEST_ROBOTS_DIR="${conga_ROBOTS_DIR}")
+endif()
+
+# The user guide (docs/guide/): every code block of a page is one of these programs, compiled
+# here against the installed package and run as a POST_BUILD step. Configuring checks that each
+# page still shows its program verbatim, so page and program cannot drift apart.
+set(guide_dir "${CMAKE_CURRENT_SOURCE_DIR}/../../docs/guide")
+function(guide_program name)
+  cmake_parse_arguments(ARG "" "" "LIBS;ARGS" ${ARGN})
+  file(READ "${guide_dir}/examples/${name}.cpp" program)
+  file(READ "${guide_dir}/${name}.md" page)
+  string(FIND "${page}" "${program}" position)
+  if(position EQUAL -1)
+    message(FATAL_ERROR "docs/guide/${name}.md does not show docs/guide/examples/${name}.cpp "
+                        "verbatim (copy the program into the page's code block)")
+  endif()
+  add_executable(guide_${name} "${guide_dir}/examples/${name}.cpp")
+  target_link_libraries(guide_${name} PRIVATE conga::conga ${ARG_LIBS})
+  add_custom_command(TARGET guide_${name} POST_BUILD
+                     COMMAND guide_${name} ${ARG_ARGS}
+                     COMMENT "guide: running docs/guide/examples/${name}.cpp")
+endfunction()
+guide_program(kinematics)
+guide_program(eigen_interop)
+guide_program(torque_controller)
+guide_program(dual_arm)
+guide_program(custom_residual)
+if(urdf IN_LIST CONGA_TEST_COMPONENTS)
+  guide_program(load_urdf LIBS conga::urdf)
+  target_compile_definitions(guide_load_urdf PRIVATE CONGA_GUIDE_ROBOTS_DIR="${conga_ROBOTS_DIR}")
+endif()
+if(ceres IN_LIST CONGA_TEST_COMPONENTS)
+  guide_program(ceres_backend LIBS conga::ceres)
+endif()
+if(render IN_LIST CONGA_TEST_COMPONENTS)
+  guide_program(render_picture LIBS conga::render
+                ARGS "${CMAKE_CURRENT_BINARY_DIR}/guide_render_picture.png")
 endif()
 
 # Asking for a component that does not exist must fail cleanly, not half-load.

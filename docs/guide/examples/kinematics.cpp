@@ -1,0 +1,43 @@
+// Guide: forward kinematics and Jacobians (docs/guide/kinematics.md).
+#include <Eigen/Core>
+#include <conga/algebra/eigen.hpp>
+#include <conga/kinematics.hpp>
+#include <conga/robots.hpp>
+#include <cstdio>
+
+int main() {
+  using namespace conga;
+  // Our Franka Panda, end effector at the hand's TCP. Chain<double, 7>: 7 joints fixed at compile
+  // time, nothing on the heap.
+  const Chain<double, 7> panda = robots::franka_panda<double>();
+  Eigen::Matrix<double, 7, 1> q;
+  q << 0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785;
+
+  // FK of the end effector, and ∂M/∂q (8×7, rows in motor coefficient order) in the same pass.
+  Chain<double, 7>::MotorJacobian J_m_q;
+  const Motor<double> M = panda.end_effector(q, &J_m_q);
+  const Eigen::Vector3d p = translation_vector(M);
+  std::printf("TCP at (%.4f, %.4f, %.4f) m\n", p.x(), p.y(), p.z());
+
+  // The geometric Jacobian, rows [v; ω], in world axes (Pinocchio's LOCAL_WORLD_ALIGNED).
+  const Eigen::Matrix<double, 6, 7> J = panda.geometric_jacobian(q, JacobianFrame::world_aligned);
+
+  // Any named frame: the base link, a moving link, a fixed frame (flange, hand) or the tool.
+  const Motor<double> M_link4 = panda.frame_motor(q, "panda_link4");
+  const Eigen::Vector3d p4 = translation_vector(M_link4);
+  std::printf("panda_link4 at (%.4f, %.4f, %.4f) m\n", p4.x(), p4.y(), p4.z());
+
+  // A Jacobian of another frame: a copy of the chain with that frame as its tool.
+  Chain<double, 7> to_flange = panda;
+  const int flange = panda.frame_index("panda_link8");
+  if (flange < 0) return 1;
+  to_flange.set_tool(panda.frames()[static_cast<std::size_t>(flange)].offset, "panda_link8");
+  const Eigen::Matrix<double, 6, 7> J_flange = to_flange.geometric_jacobian(q);
+
+  // Check: the linear rows predict how the TCP moves for a small joint step.
+  const Eigen::Matrix<double, 7, 1> dq = Eigen::Matrix<double, 7, 1>::Constant(1e-6);
+  const Eigen::Vector3d moved = translation_vector(panda.end_effector(q + dq));
+  const double error = (moved - p - J.topRows<3>() * dq).norm();
+  std::printf("|dp - J_v dq| = %.2e m for |dq| = %.1e rad\n", error, dq.norm());
+  return error < 1e-10 && J_flange.allFinite() ? 0 : 1;
+}
