@@ -21,7 +21,7 @@ conga_add_long_test(sim_plate_balance_soak_test plate_balance_soak_test.cpp 3600
 
 # MuJoCo as a second plant (component conga::mujoco): built only when the component is.
 if(TARGET conga::mujoco)
-  foreach(name mujoco_mjcf mujoco_model mujoco_plant)
+  foreach(name mujoco_mjcf mujoco_model mujoco_plant mujoco_plant_allocation)
     conga_add_test(sim_${name}_test SOURCES ${name}_test.cpp LIBS conga::mujoco)
   endforeach()
 endif()

@@ -14,8 +14,8 @@
 ///  - a MuJoCo warning that the accelerations went bad (mjWARN_BADQACC: MuJoCo then resets its
 ///    data on its own) is reported as non_finite_state and latched.
 /// Construction compiles the model (throws CompileError with MuJoCo's text, or
-/// std::invalid_argument for bad options); reset() and step() never throw, and allocate nothing
-/// themselves (mj_step works in mjData's preallocated arena; no allocation test covers this yet).
+/// std::invalid_argument for bad options); reset() and step() never throw and allocate nothing
+/// (mj_step works in mjData's preallocated arena; tests/sim/mujoco_plant_allocation_test.cpp).
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <array>
