@@ -1,6 +1,25 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# The third-party headers every test parses (GoogleTest, Eigen, the standard library), compiled
+# once per build into a precompiled header that each test reuses: about 2.5 s of g++ per test
+# translation unit (docs/benchmarks.md, compile time). conga's own headers stay out of it, so
+# each test still includes what it uses. The PCH's flags are the tests' flags (the same warnings,
+# GoogleTest's definitions, the global sanitizer flags); the test-specific definitions
+# (CONGA_TEST_DATA_DIR, ...) appear in none of these headers, which both g++ and clang require.
+# -Winvalid-pch (added by CMake) and -Werror make a PCH that cannot be used an error.
+option(CONGA_TEST_PCH "Precompile the tests' third-party headers" ON)
+if(CONGA_TEST_PCH)
+  add_library(conga_test_pch OBJECT ${CMAKE_CURRENT_SOURCE_DIR}/common/pch_anchor.cpp)
+  target_link_libraries(conga_test_pch PRIVATE conga::conga GTest::gtest)
+  target_include_directories(conga_test_pch PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  conga_target_warnings(conga_test_pch)
+  target_precompile_headers(conga_test_pch PRIVATE
+      <gtest/gtest.h> <Eigen/Core> <Eigen/Dense> <Eigen/Geometry>
+      <algorithm> <array> <cmath> <cstdint> <functional> <limits> <memory> <numbers>
+      <optional> <random> <sstream> <stdexcept> <string> <string_view> <vector>)
+endif()
+
 # conga_add_test(<name> SOURCES <files...> [LIBS <targets...>])
 # One executable per header under test, so a 2-core machine builds them in parallel.
 function(conga_add_test name)
@@ -12,6 +31,9 @@ function(conga_add_test name)
       CONGA_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
       CONGA_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/robots")
   conga_target_warnings(${name})
+  if(CONGA_TEST_PCH)
+    target_precompile_headers(${name} REUSE_FROM conga_test_pch)
+  endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
