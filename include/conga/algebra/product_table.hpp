@@ -6,6 +6,7 @@
 /// Only the output blades that the caller asks for are listed, and the table says which operand
 /// blades those terms read, so that sub-expressions are evaluated only where they are needed.
 /// `run` unrolls the table with a fold expression: no loop, no branch, no table load at run time.
+#include <algorithm>
 #include <array>
 #include <utility>
 
@@ -38,12 +39,22 @@ constexpr TermList pair_product(ProductKind kind, int i, int j) {
   const int gi = grade_of(i), gj = grade_of(j);
   int wanted = -1;
   switch (kind) {
-    case ProductKind::geometric: return ab;
-    case ProductKind::outer: wanted = gi + gj; break;
-    case ProductKind::left_contraction: wanted = gj - gi; break;
-    case ProductKind::right_contraction: wanted = gi - gj; break;
-    case ProductKind::scalar: wanted = 0; break;
-    case ProductKind::commutator: break;
+    case ProductKind::geometric:
+      return ab;
+    case ProductKind::outer:
+      wanted = gi + gj;
+      break;
+    case ProductKind::left_contraction:
+      wanted = gj - gi;
+      break;
+    case ProductKind::right_contraction:
+      wanted = gi - gj;
+      break;
+    case ProductKind::scalar:
+      wanted = 0;
+      break;
+    case ProductKind::commutator:
+      break;
   }
   TermList out;
   for (int r = 0; r < ab.size; ++r)
@@ -112,9 +123,9 @@ struct ProductTable {
         for (int r = 0; r < t.size; ++r) {
           const int k = static_cast<int>(t.bits[r]);
           if (!contains(Out, k)) continue;
-          terms[static_cast<std::size_t>(n++)] = {storage_index(used_a, i), storage_index(used_b, j),
-                                                  storage_index(Out, k), t.coef[r],
-                                                  !contains(written, k)};
+          terms[static_cast<std::size_t>(n++)] = {storage_index(used_a, i),
+                                                  storage_index(used_b, j), storage_index(Out, k),
+                                                  t.coef[r], !contains(written, k)};
           written |= bit(k);
         }
       }
@@ -122,16 +133,34 @@ struct ProductTable {
     return terms;
   }
   static constexpr auto terms = make();
-  template <class T, std::size_t... I>
-  static constexpr void run_terms([[maybe_unused]] const T* a, [[maybe_unused]] const T* b,
-                                  [[maybe_unused]] T* out, std::index_sequence<I...>) {
-    ((terms[I].first ? void(out[terms[I].k] = scaled(terms[I].coef, a[terms[I].i] * b[terms[I].j]))
-                     : void(out[terms[I].k] += scaled(terms[I].coef, a[terms[I].i] * b[terms[I].j]))),
+  // The terms run in table order (a blade's first term assigns, the others accumulate), as comma
+  // folds of at most `chunk` terms each: a full 32 × 32 product has 1024 terms, and clang limits
+  // the nesting of one fold expression to 256 (-fbracket-depth), g++ does not.
+  static constexpr std::size_t chunk = 128;
+  template <std::size_t Offset, class T, std::size_t... I>
+  static constexpr void run_chunk([[maybe_unused]] const T* a,
+                                  [[maybe_unused]] const T* b,
+                                  [[maybe_unused]] T* out,
+                                  std::index_sequence<I...>) {
+    constexpr auto& t = terms;
+    ((t[Offset + I].first ? void(out[t[Offset + I].k] = scaled(
+                                     t[Offset + I].coef, a[t[Offset + I].i] * b[t[Offset + I].j]))
+                          : void(out[t[Offset + I].k] += scaled(
+                                     t[Offset + I].coef, a[t[Offset + I].i] * b[t[Offset + I].j]))),
+     ...);
+  }
+  template <class T, std::size_t... C>
+  static constexpr void run_chunks([[maybe_unused]] const T* a,
+                                   [[maybe_unused]] const T* b,
+                                   [[maybe_unused]] T* out,
+                                   std::index_sequence<C...>) {
+    (run_chunk<C * chunk>(a, b, out,
+                          std::make_index_sequence<std::min(chunk, terms.size() - C * chunk)>{}),
      ...);
   }
   template <class T>
   static constexpr void run(const T* a, const T* b, T* out) {
-    run_terms(a, b, out, std::make_index_sequence<terms.size()>{});
+    run_chunks(a, b, out, std::make_index_sequence<(terms.size() + chunk - 1) / chunk>{});
   }
 
   // The coefficient is a constant of the table, so after inlining the tests below fold away and
