@@ -33,6 +33,10 @@ packages=(
   gnuplot-nox       # the plate demo's plots (balance_plate --plots), PNG through pngcairo
   ffmpeg            # the plate demo's video (balance_plate --video); PNG frames without it
   libmujoco-dev     # MuJoCo 2.2.2, the second plant (component conga::mujoco, --plant mujoco)
+  clang             # the second compiler: CI builds and runs the suite with clang++ as well
+  libclang-rt-14-dev # clang's sanitizer runtimes (ASan, UBSan, TSan); only recommended by clang
+  clang-format      # CI's format check against .clang-format
+  valgrind          # CI runs the cdts and optim tests under memcheck once
 )
 
 missing=()

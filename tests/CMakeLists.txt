@@ -11,7 +11,7 @@ include(GoogleTest)
 option(CONGA_TEST_PCH "Precompile the tests' third-party headers" ON)
 if(CONGA_TEST_PCH)
   add_library(conga_test_pch OBJECT ${CMAKE_CURRENT_SOURCE_DIR}/common/pch_anchor.cpp)
-  target_link_libraries(conga_test_pch PRIVATE conga::conga GTest::gtest)
+  target_link_libraries(conga_test_pch PRIVATE conga::precompiled GTest::gtest)
   target_include_directories(conga_test_pch PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   conga_target_warnings(conga_test_pch)
   target_precompile_headers(conga_test_pch PRIVATE
@@ -20,12 +20,18 @@ if(CONGA_TEST_PCH)
       <optional> <random> <sstream> <stdexcept> <string> <string_view> <vector>)
 endif()
 
-# conga_add_test(<name> SOURCES <files...> [LIBS <targets...>])
-# One executable per header under test, so a 2-core machine builds them in parallel.
+# conga_add_test(<name> SOURCES <files...> [LIBS <targets...>] [LABELS <labels...>])
+# One executable per header under test, so a 2-core machine builds them in parallel. LABELS go to
+# every test of the executable; the label `concurrency` also adds the executable to the target
+# conga_concurrency_tests, which CI's ThreadSanitizer stage builds and runs (ctest -L concurrency).
+find_package(Threads REQUIRED)
+add_custom_target(conga_concurrency_tests)
 function(conga_add_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
-  target_link_libraries(${name} PRIVATE conga::conga GTest::gtest_main ${ARG_LIBS})
+  # conga::precompiled: the common instantiations come from the library (CONGA_PRECOMPILED), as in
+  # a user's program that links it; tests/umbrella and tests/install check the header-only path.
+  target_link_libraries(${name} PRIVATE conga::precompiled GTest::gtest_main ${ARG_LIBS})
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_compile_definitions(${name} PRIVATE
       CONGA_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
@@ -34,7 +40,15 @@ function(conga_add_test name)
   if(CONGA_TEST_PCH)
     target_precompile_headers(${name} REUSE_FROM conga_test_pch)
   endif()
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  if(ARG_LABELS)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS "${ARG_LABELS}")
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  endif()
+  if("concurrency" IN_LIST ARG_LABELS)
+    target_link_libraries(${name} PRIVATE Threads::Threads)
+    add_dependencies(conga_concurrency_tests ${name})
+  endif()
 endfunction()
 
 # CONGA_TEST_MODULES narrows the suite while one module is being worked on (default: all).

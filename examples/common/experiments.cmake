@@ -6,7 +6,7 @@
 include_guard(GLOBAL)
 function(conga_example_experiment_setup target)
   target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/examples)
-  target_link_libraries(${target} PRIVATE conga::conga)
+  target_link_libraries(${target} PRIVATE conga::precompiled)
   if(TARGET conga::ceres)
     target_link_libraries(${target} PRIVATE conga::ceres)
     target_compile_definitions(${target} PRIVATE CONGA_HAVE_CERES_BACKEND=1)

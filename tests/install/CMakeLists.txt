@@ -30,6 +30,13 @@ endif()
 add_executable(app main.cpp)
 target_link_libraries(app PRIVATE conga::conga)
 
+# The programs scripts/measure_compile_time.sh times (a user's translation units): the Panda's
+# dynamics and a cooperative dual-arm solve on the core, FK from URDF with conga::urdf below.
+add_executable(panda_dynamics compile_time/panda_dynamics.cpp)
+target_link_libraries(panda_dynamics PRIVATE conga::conga)
+add_executable(dual_arm_solve compile_time/dual_arm_solve.cpp)
+target_link_libraries(dual_arm_solve PRIVATE conga::conga)
+
 # Components: found by name, each brings its dependencies, and links into a program.
 if(CONGA_TEST_COMPONENTS)
   find_package(conga 0.1 REQUIRED COMPONENTS ${CONGA_TEST_COMPONENTS})
@@ -48,6 +55,15 @@ if(CONGA_TEST_COMPONENTS)
     target_compile_definitions(app_components PRIVATE CONGA_TEST_HAS_${upper}=1)
   endforeach()
   target_compile_definitions(app_components PRIVATE CONGA_TEST_ROBOTS_DIR="${conga_ROBOTS_DIR}")
+  # The same dual-arm program on the precompiled instantiations (extern templates).
+  if("precompiled" IN_LIST CONGA_TEST_COMPONENTS)
+    add_executable(dual_arm_solve_precompiled compile_time/dual_arm_solve.cpp)
+    target_link_libraries(dual_arm_solve_precompiled PRIVATE conga::precompiled)
+  endif()
+  if("urdf" IN_LIST CONGA_TEST_COMPONENTS)
+    add_executable(urdf_fk compile_time/urdf_fk.cpp)
+    target_link_libraries(urdf_fk PRIVATE conga::urdf)
+  endif()
 endif()
 
 # The user guide (docs/guide/): every code block of a page is one of these programs, compiled
