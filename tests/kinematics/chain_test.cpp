@@ -390,5 +390,49 @@ TEST(Chain, FixedJointInertialsMergeIntoTheCarryingLink) {
   EXPECT_DOUBLE_EQ(chain2.base_inertial().mass, 1.0);
 }
 
+// Issue 15: a Jacobian of any named frame (only the tool had one: users copied the chain and
+// called set_tool). Checked against central differences of the frame's pose, both frames.
+TEST(Chain, JacobianOfAnyNamedFrameMatchesCentralDifferences) {
+  ChainDefinition<double> def = random_six_joint_definition(23);
+  std::mt19937 rng(29);
+  def.frames.push_back({"on_base", -1, test::random_motor(rng)});
+  def.frames.push_back({"on_l1", 1, test::random_motor(rng)});
+  const Chain<double> chain(def);
+  const Eigen::VectorXd q = random_configuration(chain, rng);
+  for (const std::string name :
+       {"root", "l0", "l2", "l5", "welded", "on_base", "on_l1", "end_effector"}) {
+    const auto pose = [&](const Eigen::VectorXd& x) {
+      return to_isometry(chain.frame_motor(x, name));
+    };
+    // Numeric [v; ω] in world axes: v = ∂t/∂q_k, [ω]× = ∂R/∂q_k Rᵀ.
+    Eigen::MatrixXd numeric(6, chain.dof());
+    const Eigen::Isometry3d X = pose(q);
+    for (int k = 0; k < chain.dof(); ++k) {
+      const double h = 1e-6;
+      Eigen::VectorXd qp = q, qm = q;
+      qp[k] += h;
+      qm[k] -= h;
+      const Eigen::Isometry3d Xp = pose(qp), Xm = pose(qm);
+      numeric.col(k).head<3>() = (Xp.translation() - Xm.translation()) / (2 * h);
+      const Eigen::Matrix3d W = (Xp.linear() - Xm.linear()) / (2 * h) * X.linear().transpose();
+      numeric.col(k).tail<3>() = Eigen::Vector3d(W(2, 1), W(0, 2), W(1, 0));
+    }
+    Chain<double>::GeometricJacobian J_world, J_body;
+    const Motor<double> M = chain.frame_motor(q, name, &J_world, JacobianFrame::world_aligned);
+    (void)chain.frame_motor(q, name, &J_body, JacobianFrame::body);
+    EXPECT_EQ(coefficients(M), coefficients(chain.frame_motor(q, name))) << name;
+    EXPECT_TRUE(test::jacobian_near(J_world, numeric, 1e-7, name + " world_aligned"));
+    Eigen::MatrixXd numeric_body(6, chain.dof());
+    numeric_body.topRows<3>() = X.linear().transpose() * numeric.topRows<3>();
+    numeric_body.bottomRows<3>() = X.linear().transpose() * numeric.bottomRows<3>();
+    EXPECT_TRUE(test::jacobian_near(J_body, numeric_body, 1e-7, name + " body"));
+  }
+  // The tool's is the end-effector Jacobian.
+  Chain<double>::GeometricJacobian J_tool;
+  (void)chain.frame_motor(q, "end_effector", &J_tool);
+  EXPECT_EQ(J_tool, chain.geometric_jacobian(q));
+  EXPECT_THROW((void)chain.frame_motor(q, "nowhere", &J_tool), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace conga

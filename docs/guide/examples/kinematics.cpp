@@ -27,17 +27,14 @@ int main() {
   const Eigen::Vector3d p4 = translation_vector(M_link4);
   std::printf("panda_link4 at (%.4f, %.4f, %.4f) m\n", p4.x(), p4.y(), p4.z());
 
-  // A Jacobian of another frame: a copy of the chain with that frame as its tool.
-  Chain<double, 7> to_flange = panda;
-  const int flange = panda.frame_index("panda_link8");
-  if (flange < 0) return 1;
-  to_flange.set_tool(panda.frames()[static_cast<std::size_t>(flange)].offset, "panda_link8");
-  const Eigen::Matrix<double, 6, 7> J_flange = to_flange.geometric_jacobian(q);
+  // ... and its geometric Jacobian (columns of the joints after its link are zero).
+  Eigen::Matrix<double, 6, 7> J_link4;
+  (void)panda.frame_motor(q, "panda_link4", &J_link4, JacobianFrame::world_aligned);
 
   // Check: the linear rows predict how the TCP moves for a small joint step.
   const Eigen::Matrix<double, 7, 1> dq = Eigen::Matrix<double, 7, 1>::Constant(1e-6);
   const Eigen::Vector3d moved = translation_vector(panda.end_effector(q + dq));
   const double error = (moved - p - J.topRows<3>() * dq).norm();
   std::printf("|dp - J_v dq| = %.2e m for |dq| = %.1e rad\n", error, dq.norm());
-  return error < 1e-10 && J_flange.allFinite() ? 0 : 1;
+  return error < 1e-10 && J_link4.rightCols<3>().isZero() ? 0 : 1;
 }

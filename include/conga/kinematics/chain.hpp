@@ -203,6 +203,15 @@ class Chain {
   template <class Derived>
   [[nodiscard]] Motor<T> frame_motor(const Eigen::MatrixBase<Derived>& q,
                                      std::string_view frame) const;
+  /// World motor of any named frame (as above) and, when J_twist_q is given, its geometric
+  /// Jacobian 6×N (rows [linear; angular], in `frame`): the velocity of that frame's origin and
+  /// its angular velocity. Columns of joints that do not move the frame (after its link) are 0.
+  template <class Derived>
+  [[nodiscard]] Motor<T> frame_motor(
+      const Eigen::MatrixBase<Derived>& q,
+      std::string_view frame,
+      GeometricJacobian* J_twist_q,
+      JacobianFrame jacobian_frame = JacobianFrame::world_aligned) const;
   /// World motor of frames()[index] from already computed link motors (see evaluate()).
   [[nodiscard]] Motor<T> frame_motor(const Motors& link_motors, int index) const;
 

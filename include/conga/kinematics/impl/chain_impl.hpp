@@ -518,6 +518,41 @@ Motor<T> Chain<T, N>::frame_motor(const Eigen::MatrixBase<Derived>& q,
 
 template <class T, int N>
 template <class Derived>
+Motor<T> Chain<T, N>::frame_motor(const Eigen::MatrixBase<Derived>& q,
+                                  std::string_view frame,
+                                  GeometricJacobian* J_twist_q,
+                                  JacobianFrame jacobian_frame) const {
+  if (J_twist_q == nullptr) return frame_motor(q, frame);
+  check_size(q);
+  // The frame's carrier: −1 the base link, i moving link i (the tool rides on the last link).
+  int body = -2, index = -1;
+  if (frame == base_link_) body = -1;
+  if (body == -2 && frame == tool_name_) body = dof() - 1;
+  for (int i = 0; body == -2 && i < dof(); ++i)
+    if (joints_[static_cast<std::size_t>(i)].link == frame) body = i;
+  if (body == -2) {
+    index = frame_index(frame);
+    if (index < 0) fail("frame_motor: no frame named '" + std::string(frame) + "'");
+    body = frames_[static_cast<std::size_t>(index)].body;
+  }
+  Motors links{};
+  kinematics_detail::resize(links, static_cast<std::size_t>(dof()));
+  Eigen::Matrix<T, 6, N> screws(6, dof());
+  const Motor<T> tool = forward(q, links.data(), screws.data());
+  const Motor<T> M = index >= 0            ? frame_motor(links, index)
+                     : frame == tool_name_ ? tool
+                     : body < 0            ? base_
+                                           : links[static_cast<std::size_t>(body)];
+  // Joint j's world screw S_j depends on q_0 … q_j only (eq. 5), so the frame's Jacobian is the
+  // screws of the joints up to its carrier, taken at the frame's origin.
+  J_twist_q->resize(6, dof());
+  geometric_jacobian_from_screws(screws, M, jacobian_frame, *J_twist_q);
+  J_twist_q->rightCols(dof() - 1 - body).setZero();
+  return M;
+}
+
+template <class T, int N>
+template <class Derived>
 void Chain<T, N>::evaluate(const Eigen::MatrixBase<Derived>& q,
                            Workspace& out,
                            const KinematicsRequest& what) const {
