@@ -28,7 +28,8 @@ inline ::testing::AssertionResult jacobian_near(const Eigen::MatrixXd& analytic,
                                                 const Eigen::MatrixXd& numeric,
                                                 double tol,
                                                 const std::string& what = "") {
-  const conga::verification::JacobianCheck check = conga::verification::compare_jacobians(analytic, numeric);
+  const conga::verification::JacobianCheck check =
+      conga::verification::compare_jacobians(analytic, numeric);
   if (check.sizes_match && !analytic.allFinite())
     return ::testing::AssertionFailure() << what << ": non-finite entry";
   if (check.passed(tol)) return ::testing::AssertionSuccess();

@@ -29,8 +29,10 @@ class ForwardDynamicsOracle : public ::testing::TestWithParam<PandaVariant> {};
 
 TEST_P(ForwardDynamicsOracle, MatchesPinocchioAba) {
   const double worst = conga::test::worst_error_against_pinocchio_aba(
-      GetParam(), 1e-9, [](const auto& model, auto& data, const Vec7& q, const Vec7& v,
-                           const Vec7& tau) -> Vec7 { return forward_dynamics(model, data, q, v, tau); });
+      GetParam(), 1e-9,
+      [](const auto& model, auto& data, const Vec7& q, const Vec7& v, const Vec7& tau) -> Vec7 {
+        return forward_dynamics(model, data, q, v, tau);
+      });
   std::cout << "[ forward_dynamics vs pinocchio " << conga::test::variant_key(GetParam())
             << " ] worst |Δ| = " << worst << " rad/s²\n";
 }
