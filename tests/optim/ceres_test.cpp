@@ -10,6 +10,7 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <string>
 
 #include "conga/optim/solver.hpp"
 #include "optim/test_problems.hpp"
@@ -261,6 +262,28 @@ TEST(Ceres, BadInputAndNonFiniteStart) {
   const Summary s = solve_with_ceres(nan_problem, q);
   EXPECT_EQ(s.status, Status::numerical_failure);
   EXPECT_EQ(q, Vector<2>(0.5, 0.5));
+}
+
+TEST(Ceres, OptionsCeresRejectsComeBackWithCeresOwnReason) {
+  // Regression (issue 17): initial_damping = 1e40 passes Options::is_valid() but gives Ceres an
+  // initial trust radius below its minimum; that came back as "terms not finite", with glog's
+  // error on stderr.
+  Problem<2> problem;
+  problem.add_residual(2, test::rosenbrock_term<2>());
+  Options options;
+  options.initial_damping = 1e40;
+  options.max_damping = 1e41;
+  ASSERT_TRUE(options.is_valid());
+  Vector<2> q(-1.2, 1.0);
+  testing::internal::CaptureStderr();
+  const Summary s = solve_with_ceres(problem, q, options);
+  const std::string logged = testing::internal::GetCapturedStderr();
+  EXPECT_EQ(s.status, Status::bad_input) << s.brief_report();
+  EXPECT_EQ(s.message, "ceres rejected the options");
+  EXPECT_NE(s.detail.find("trust_region_radius"), std::string::npos) << s.detail;
+  EXPECT_NE(s.brief_report().find(s.detail), std::string::npos);
+  EXPECT_EQ(q, Vector<2>(-1.2, 1.0));
+  EXPECT_EQ(logged, "");
 }
 
 }  // namespace

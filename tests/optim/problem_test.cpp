@@ -131,6 +131,30 @@ TEST(Problem, RefusingTermStopsTheEvaluation) {
   EXPECT_TRUE(std::isnan(p.cost(Eigen::Vector2d(0, 0))));
 }
 
+TEST(Problem, BoundIndicesAreChecked) {
+  // Regression (issue 17): set_lower_bound(100, …) on a 14-variable problem wrote past the
+  // bounds' storage.
+  Problem<14> fixed;
+  EXPECT_THROW(fixed.set_lower_bound(100, 0.0), std::out_of_range);
+  EXPECT_THROW(fixed.set_upper_bound(14, 0.0), std::out_of_range);
+  EXPECT_THROW(fixed.set_upper_bound(-1, 0.0), std::out_of_range);
+  fixed.set_lower_bound(13, -1.0);
+  EXPECT_EQ(fixed.lower_bounds()[13], -1.0);
+  Problem<> dynamic(3);
+  try {
+    dynamic.set_upper_bound(3, 1.0);
+    ADD_FAILURE() << "no exception";
+  } catch (const std::out_of_range& e) {
+    EXPECT_NE(std::string(e.what()).find("variable 3 of a problem with 3 variables"),
+              std::string::npos)
+        << e.what();
+  }
+  // After bounds of the wrong size (reported by the solver) the stored vectors are what is
+  // indexed, so an index valid for the problem but not for them is refused too.
+  dynamic.set_bounds(Eigen::VectorXd::Zero(2), Eigen::VectorXd::Ones(2));
+  EXPECT_THROW(dynamic.set_lower_bound(2, 0.0), std::out_of_range);
+}
+
 TEST(Problem, CheckStartNamesWhatIsWrong) {
   Problem<> p(3);
   EXPECT_EQ(p.check_start(Eigen::VectorXd::Zero(3)), "problem has no terms");

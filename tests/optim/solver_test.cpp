@@ -460,12 +460,13 @@ TEST(Solver, ZeroMultiplierSolutionAfterLargeEarlyForces) {
   Vector<8> q0;
   q0 << 0.9, -0.6, -0.5, -0.3, -0.9, 0.6, 0.5, 0.3;
   const auto none = static_cast<Eigen::Matrix<double, 2, 4>*>(nullptr);
-  const Eigen::Vector2d d0 = arm2.end_point(q0.tail<4>(), none) - arm1.end_point(q0.head<4>(), none);
+  const Eigen::Vector2d d0 =
+      arm2.end_point(q0.tail<4>(), none) - arm1.end_point(q0.head<4>(), none);
   struct Case {
     double radius, center_x;
   };
-  for (const Case& circle : {Case{0.55, 0.6}, Case{0.55, 0.9}, Case{0.6, 0.6}, Case{0.8, 0.6},
-                             Case{0.8, 0.9}}) {
+  for (const Case& circle :
+       {Case{0.55, 0.6}, Case{0.55, 0.9}, Case{0.6, 0.6}, Case{0.8, 0.6}, Case{0.8, 0.9}}) {
     const Eigen::Vector2d c(circle.center_x, 0.0);
     const double R = circle.radius;
     Problem<8> problem;
@@ -586,6 +587,46 @@ TEST(Solver, RefusingTermIsLikeNan) {
       << s.brief_report();
   EXPECT_TRUE(q.allFinite());
   EXPECT_LT(q[0], -1.0);
+}
+
+TEST(Solver, StepSizeStopAtTheEdgeOfATermsDomainIsNotConvergence) {
+  // Regression (issue 17): r = q − 2 cannot be evaluated beyond q = 1.5, so the iterate creeps
+  // up to the edge with ever larger damping until the step vanishes, where |∇f| = 0.5. That was
+  // reported as `converged (step size)`; it is no KKT point.
+  Problem<1> problem;
+  problem.add_residual(1, [](const Vector<1>& q, ValueRef r, JacobianRef<1>* J) {
+    r[0] = q[0] - 2.0;
+    if (J != nullptr) (*J)(0, 0) = 1.0;
+    return q[0] <= 1.5;
+  });
+  Vector<1> q(0.0);
+  const Summary s = solve(problem, q);
+  EXPECT_NE(s.status, Status::converged) << s.brief_report();
+  EXPECT_EQ(s.status, Status::stalled) << s.brief_report();
+  EXPECT_LE(q[0], 1.5);
+  EXPECT_GT(q[0], 1.49);
+  EXPECT_NEAR(s.gradient_norm, 2.0 - q[0], 1e-12);
+}
+
+TEST(Solver, HugeIterationLimitReservesABoundedHistory) {
+  // Regression (issue 17): max_iterations = INT_MAX reserved 2 × 16 GB of history.
+  Problem<3> problem;
+  problem.add_residual(3, [](const Vector<3>& q, ValueRef r, JacobianRef<3>* J) {
+    r = q - Vector<3>(1.0, 2.0, 3.0);
+    if (J != nullptr) J->setIdentity();
+  });
+  problem.add_constraint(1, [](const Vector<3>& q, ValueRef c, JacobianRef<3>* A) {
+    c[0] = q.sum() - 1.0;
+    if (A != nullptr) A->setOnes();
+  });
+  Options options;
+  options.max_iterations = std::numeric_limits<int>::max();
+  Vector<3> q = Vector<3>::Zero();
+  const Summary s = solve(problem, q, options);
+  EXPECT_EQ(s.status, Status::converged) << s.brief_report();
+  EXPECT_LE(s.cost_history.capacity(), static_cast<std::size_t>(Summary::kMaxHistory));
+  EXPECT_LE(s.constraint_history.capacity(), static_cast<std::size_t>(Summary::kMaxHistory));
+  EXPECT_EQ(s.cost_history.size(), static_cast<std::size_t>(s.iterations) + 1);
 }
 
 TEST(Solver, NanRegionOnThePathIsStepped) {

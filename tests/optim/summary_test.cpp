@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <string>
 
 namespace conga::optim {
@@ -35,6 +36,25 @@ TEST(Summary, BriefReportIsOneLineWithTheFacts) {
             "converged (gradient) after 12 iterations (11 accepted): cost 3.100e-02 -> 1.200e-05, "
             "|c| 4.00e-12, |g| 8.10e-13, 2 bounds active");
   EXPECT_TRUE(s.success());
+}
+
+TEST(Summary, HistoriesStopAtTheirLimit) {
+  Summary s;
+  s.reserve_history(std::numeric_limits<int>::max(), true);
+  EXPECT_EQ(s.cost_history.capacity(), static_cast<std::size_t>(Summary::kMaxHistory));
+  for (int i = 0; i < Summary::kMaxHistory + 10; ++i) s.record(1.0 * i, true, 2.0 * i);
+  EXPECT_EQ(s.cost_history.size(), static_cast<std::size_t>(Summary::kMaxHistory));
+  EXPECT_EQ(s.constraint_history.size(), static_cast<std::size_t>(Summary::kMaxHistory));
+  EXPECT_EQ(s.cost_history.back(), Summary::kMaxHistory - 1.0);
+}
+
+TEST(Summary, DetailFollowsTheBriefReport) {
+  Summary s;
+  s.detail = "ceres: some reason";
+  const std::string report = s.brief_report();
+  EXPECT_EQ(report.substr(report.size() - 20), ": ceres: some reason");
+  s.reset();
+  EXPECT_TRUE(s.detail.empty());
 }
 
 TEST(Summary, ResetKeepsTheHistoryStorage) {

@@ -27,6 +27,7 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -171,7 +172,7 @@ inline std::string_view message_of(const ceres::Solver::Summary& s) {
     case ceres::USER_FAILURE:
       return "ceres: user failure";
     default:
-      return "ceres: failure (terms not finite or not evaluable)";
+      return "ceres: failure (Ceres' reason in Summary::detail)";
   }
 }
 
@@ -244,6 +245,14 @@ Summary solve_with_ceres(const Problem<N>& problem,
 
   const ceres::Solver::Options solver_options =
       ceres_detail::solver_options(options, ceres_options);
+  // Options::is_valid() does not know Ceres' own limits (e.g. min_trust_region_radius ≤
+  // 1/initial_damping): ask Ceres first, so that its reason reaches the caller and ceres::Solve
+  // does not log it through glog.
+  if (std::string reason; !solver_options.IsValid(&reason)) {
+    summary.message = "ceres rejected the options";
+    summary.detail = "ceres: " + reason;
+    return summary;
+  }
   ceres::Solver::Summary ceres_summary;
   double violation = mc > 0 ? c.template lpNorm<Eigen::Infinity>() : 0.0;
   double violation_at_update = violation;
@@ -260,9 +269,12 @@ Summary solve_with_ceres(const Problem<N>& problem,
     summary.evaluations += ceres_summary.num_jacobian_evaluations;
     status = ceres_detail::status_of(ceres_summary);
     message = ceres_detail::message_of(ceres_summary);
+    if (ceres_summary.termination_type == ceres::FAILURE ||
+        ceres_summary.termination_type == ceres::USER_FAILURE)
+      summary.detail = "ceres: " + ceres_summary.message;
     if (mc == 0) {
       for (const ceres::IterationSummary& it : ceres_summary.iterations)
-        summary.cost_history.push_back(it.cost);
+        summary.record(it.cost, false);
       break;
     }
     if (status == Status::numerical_failure) break;
@@ -278,8 +290,7 @@ Summary solve_with_ceres(const Problem<N>& problem,
         ceres_detail::polish_feasibility(problem, q, c, A, options.constraint_tolerance))
       violation = c.template lpNorm<Eigen::Infinity>();
     problem.evaluate_residuals(q, r, nullptr);
-    summary.cost_history.push_back(0.5 * r.squaredNorm());
-    summary.constraint_history.push_back(violation);
+    summary.record(0.5 * r.squaredNorm(), true, violation);
     if (violation <= options.constraint_tolerance && status == Status::converged) break;
     if (progress) {
       y += rho * c;

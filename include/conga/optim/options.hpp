@@ -8,7 +8,8 @@ namespace conga::optim {
 
 struct Options {
   // ---- stopping --------------------------------------------------------------------------
-  /// Upper bound on iterations (each iteration is one linear solve and one evaluation).
+  /// Upper bound on iterations (each iteration is one linear solve and one evaluation). The
+  /// Summary's histories keep at most Summary::kMaxHistory entries whatever this is.
   int max_iterations = 100;
   /// Converged when an accepted step changes the merit function by less than
   /// function_tolerance · (its value), or when the model predicts less than that from any
@@ -19,7 +20,8 @@ struct Options {
   /// constraints; absolute, in units of cost per unit of q.
   double gradient_tolerance = 1e-10;
   /// Converged when an accepted step has ‖Δq‖₂ ≤ parameter_tolerance · (‖q‖₂ +
-  /// parameter_tolerance).
+  /// parameter_tolerance). This and the function_tolerance test give `converged` only at a point
+  /// whose projected gradient is small as well (Solver::kStationarity), else `stalled`.
   double parameter_tolerance = 1e-12;
   /// Constraints count as met when ‖c‖∞ ≤ constraint_tolerance; no status is `converged`
   /// before that. Absolute, in the constraint's units.

@@ -13,6 +13,7 @@
 /// solver on the stack (the dual-arm case), `Problem<>` (= `Problem<Eigen::Dynamic>`) sizes them
 /// at run time. Residual and constraint row counts are always run-time values.
 #include <Eigen/Core>
+#include <algorithm>
 #include <cmath>
 #include <concepts>
 #include <functional>
@@ -138,8 +139,10 @@ class Problem {
     lower_ = lower;
     upper_ = upper;
   }
-  void set_lower_bound(int i, double value) { lower_(i) = value; }
-  void set_upper_bound(int i, double value) { upper_(i) = value; }
+  /// One side of one variable's box. Throws std::out_of_range unless 0 ≤ i < num_variables()
+  /// (the value itself is judged by the solver, as for set_bounds).
+  void set_lower_bound(int i, double value) { lower_(checked_index(i, "set_lower_bound")) = value; }
+  void set_upper_bound(int i, double value) { upper_(checked_index(i, "set_upper_bound")) = value; }
 
   [[nodiscard]] int num_variables() const noexcept { return num_variables_; }
   /// Total rows of all residual terms (the length of the stacked residual r).
@@ -186,6 +189,17 @@ class Problem {
   }
 
  private:
+  /// i as an index into the bounds; also after a set_bounds of the wrong size, whose vectors
+  /// are what is indexed.
+  [[nodiscard]] Eigen::Index checked_index(int i, const char* where) const {
+    const Eigen::Index size = std::min(lower_.size(), upper_.size());
+    if (i < 0 || i >= num_variables_ || i >= size)
+      throw std::out_of_range("conga::optim::Problem::" + std::string(where) + ": variable " +
+                              std::to_string(i) + " of a problem with " +
+                              std::to_string(num_variables_) + " variables");
+    return i;
+  }
+
   void check_term(int rows, double weight, const std::string& name, const char* where) const {
     const std::string who = "conga::optim::Problem::" + std::string(where) +
                             (name.empty() ? std::string() : " ('" + name + "')");

@@ -42,6 +42,13 @@ class Solver {
   /// ‖c‖ counts as stationary (no first-order direction reduces it) when ‖A_Fᵀc‖∞ is below this
   /// fraction of ‖A‖_F‖c‖₂ (see violation_stationarity). Only then may a solve end `infeasible`.
   static constexpr double kStationaryViolation = 1e-6;
+  /// A vanishing step or cost change is convergence only at a point that is first-order
+  /// stationary to this fraction of the start's projected gradient (at least of 1; with
+  /// constraints, or to ρ‖Aᵀc‖∞): the step also vanishes when the
+  /// damping, not the gradient, makes it small — e.g. after trial points beyond the edge of a
+  /// term's domain were refused — and that point is no KKT point. ≈ √ε, the accuracy to which a
+  /// gradient of a least-squares function can be resolved where the step no longer moves q.
+  static constexpr double kStationarity = 1e-8;
 
   using VectorType = Vector<N>;
   using MatrixType = Eigen::Matrix<double, N, N>;
@@ -370,8 +377,7 @@ void Solver<N>::solve(const Problem<N>& problem, VectorType& q, Summary& summary
   y_.resize(mc);
   force_.resize(mc);
   multipliers_.resize(mc);
-  summary.cost_history.reserve(static_cast<std::size_t>(o.max_iterations) + 1);
-  if (mc > 0) summary.constraint_history.reserve(static_cast<std::size_t>(o.max_iterations) + 1);
+  summary.reserve_history(o.max_iterations, mc > 0);
 
   // ---- start -----------------------------------------------------------------------------------
   current_.q = q.cwiseMax(*lower_).cwiseMin(*upper_);
@@ -391,8 +397,7 @@ void Solver<N>::solve(const Problem<N>& problem, VectorType& q, Summary& summary
   double violation_at_raise = violation;   // ‖c‖∞ at the last penalty raise
   bool penalty_raised = false;             // no multiplier update since the last raise
   summary.initial_cost = 0.5 * current_.r.squaredNorm();
-  summary.cost_history.push_back(summary.initial_cost);
-  if (mc > 0) summary.constraint_history.push_back(violation);
+  summary.record(summary.initial_cost, mc > 0, violation);
   linearise();
   rho_ = 0.0;
   if (mc > 0) {
@@ -426,7 +431,8 @@ void Solver<N>::solve(const Problem<N>& problem, VectorType& q, Summary& summary
     } else {
       if (!inner_done) return true;
       if ((rho_ >= o.max_penalty ||
-           (penalty_raised && violation > (1.0 - o.infeasibility_tolerance) * violation_at_raise)) &&
+           (penalty_raised &&
+            violation > (1.0 - o.infeasibility_tolerance) * violation_at_raise)) &&
           violation_stationarity() <= kStationaryViolation) {
         status = Status::infeasible;
         message = "raising the penalty no longer reduces the violation";
@@ -440,12 +446,32 @@ void Solver<N>::solve(const Problem<N>& problem, VectorType& q, Summary& summary
     phi = merit(current_);
     return true;
   };
-  const auto record = [&] {
-    summary.cost_history.push_back(0.5 * current_.r.squaredNorm());
-    if (mc > 0) summary.constraint_history.push_back(violation);
-  };
+  const auto record = [&] { summary.record(0.5 * current_.r.squaredNorm(), mc > 0, violation); };
   const auto small_step = [&](double norm) {
     return norm <= o.parameter_tolerance * (current_.q.norm() + o.parameter_tolerance);
+  };
+  // The step-size and cost-change tests end the solve; they count as `converged` only at a
+  // (nearly) stationary point, else the damping, not optimality, ended the progress. With
+  // constraints, ∇φ carries ρAᵀc from the multiplier estimate y + ρc; a c within the
+  // constraint tolerance leaves that much of the gradient unresolved (kStationarity).
+  const double start_stationarity = std::max(
+      o.gradient_tolerance, kStationarity * std::max(1.0, projected_norm(current_.q, grad_)));
+  const auto stop_on_small_change = [&](std::string_view which, std::string_view not_stationary) {
+    double allowed = start_stationarity;
+    if (mc > 0) {
+      work_.noalias() = current_.A.transpose() * current_.c;
+      allowed = std::max(allowed, rho_ * work_.template lpNorm<Eigen::Infinity>());
+    }
+    if (projected_norm(current_.q, grad_) <= allowed) {
+      status = Status::converged;
+      message = which;
+    } else {
+      status = Status::stalled;
+      message = not_stationary;
+    }
+  };
+  const auto stop_on_small_step = [&] {
+    stop_on_small_change("step size", "step size vanished with a large projected gradient");
   };
 
   for (int iteration = 0;; ++iteration) {
@@ -470,8 +496,7 @@ void Solver<N>::solve(const Problem<N>& problem, VectorType& q, Summary& summary
       // A vanishing step ends the solve, unless it only vanishes because trial points kept
       // failing to evaluate (then the damping, not convergence, made it small).
       if (feasible && !failed_since_success && small_step(step_.norm())) {
-        status = Status::converged;
-        message = "step size";
+        stop_on_small_step();
         break;
       }
       if (evaluate(problem, trial_, summary)) {
@@ -549,13 +574,11 @@ void Solver<N>::solve(const Problem<N>& problem, VectorType& q, Summary& summary
     record();
     if (violation <= o.constraint_tolerance) {
       if (std::max(predicted, std::abs(decrease)) <= o.function_tolerance * std::abs(phi_before)) {
-        status = Status::converged;
-        message = "cost change";
+        stop_on_small_change("cost change", "cost change vanished with a large projected gradient");
         break;
       }
       if (small_step(step_norm)) {
-        status = Status::converged;
-        message = "step size";
+        stop_on_small_step();
         break;
       }
     }

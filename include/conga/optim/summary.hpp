@@ -1,5 +1,7 @@
 #pragma once
 /// What a solve did: why it stopped, how far it got, and the cost at every iteration.
+#include <algorithm>
+#include <cstddef>
 #include <cstdio>
 #include <limits>
 #include <string>
@@ -12,7 +14,9 @@ namespace conga::optim {
 enum class Status {
   converged,  ///< a convergence test passed and ‖c‖∞ ≤ constraint_tolerance (a KKT point)
   max_iterations,     ///< Options::max_iterations reached before any test passed
-  stalled,            ///< no further decrease possible (damping at its maximum or steps refused)
+  stalled,            ///< no further decrease possible (damping at its maximum or steps refused),
+                      ///< or the step or cost change vanished where the projected gradient
+                      ///< did not (not a KKT point; docs/math/solvers.md §6)
   infeasible,         ///< the constraints cannot be met: ‖c‖∞ > constraint_tolerance at a
                       ///< stationary point of the constraint violation (best effort returned)
   bad_input,          ///< invalid options, start point or bounds (or no terms); nothing evaluated
@@ -43,6 +47,10 @@ enum class Status {
 /// The outcome of Solver::solve. Reusing one Summary across solves keeps its history storage,
 /// so that a warm solve allocates nothing.
 struct Summary {
+  /// The histories keep at most this many entries, so a max_iterations set high "to be safe"
+  /// reserves no more memory than this (as IlqrSummary::kMaxHistory).
+  static constexpr int kMaxHistory = 4096;
+
   Status status = Status::bad_input;
   /// Which test ended the solve, or what was wrong (a string literal; never owns memory).
   std::string_view message = "not solved";
@@ -57,9 +65,12 @@ struct Summary {
   double penalty = 0.0;        ///< final augmented-Lagrangian penalty ρ (0 without constraints)
   double damping = 0.0;        ///< final Levenberg–Marquardt damping λ
   int active_bounds = 0;       ///< variables held at a bound in the last step
-  /// f after each iteration, starting with initial_cost (reserved to max_iterations + 1).
+  /// Further detail from a back-end in its own words (Ceres' message when Ceres refused the
+  /// options or failed); empty from conga's own solver. Owns its text.
+  std::string detail;
+  /// f after each iteration, starting with initial_cost; the first kMaxHistory entries only.
   std::vector<double> cost_history;
-  /// ‖c‖∞ after each iteration, same indexing (empty without constraints).
+  /// ‖c‖∞ after each iteration, same indexing and limit (empty without constraints).
   std::vector<double> constraint_history;
 
   /// Back to the state before a solve, keeping the histories' storage (no deallocation).
@@ -70,8 +81,25 @@ struct Summary {
     initial_cost = final_cost = std::numeric_limits<double>::quiet_NaN();
     constraint_violation = gradient_norm = penalty = damping = 0.0;
     active_bounds = 0;
+    detail.clear();
     cost_history.clear();
     constraint_history.clear();
+  }
+
+  /// Reserves the histories for a solve of at most `max_iterations` iterations (capped at
+  /// kMaxHistory entries); with the storage of an earlier solve this allocates nothing.
+  void reserve_history(int max_iterations, bool constrained) {
+    const auto wanted =
+        static_cast<std::size_t>(std::min(std::max(max_iterations, 0), kMaxHistory - 1) + 1);
+    if (cost_history.capacity() < wanted) cost_history.reserve(wanted);
+    if (constrained && constraint_history.capacity() < wanted) constraint_history.reserve(wanted);
+  }
+
+  /// Appends one iteration's cost (and ‖c‖∞ when `constrained`) while below kMaxHistory.
+  void record(double cost, bool constrained, double violation = 0.0) {
+    if (cost_history.size() < static_cast<std::size_t>(kMaxHistory)) cost_history.push_back(cost);
+    if (constrained && constraint_history.size() < static_cast<std::size_t>(kMaxHistory))
+      constraint_history.push_back(violation);
   }
 
   [[nodiscard]] bool success() const noexcept { return status == Status::converged; }
@@ -86,7 +114,7 @@ struct Summary {
                   std::string(to_string(status)).c_str(), static_cast<int>(message.size()),
                   message.data(), iterations, accepted_steps, initial_cost, final_cost,
                   constraint_violation, gradient_norm, active_bounds);
-    return line;
+    return detail.empty() ? std::string(line) : std::string(line) + ": " + detail;
   }
 };
 
