@@ -2,6 +2,9 @@
 // finite differences, zero exactly when X_d passes through both end effectors.
 #include "conga/cdts/containment_residual.hpp"
 
+#include <stdexcept>
+
+#include "conga/robots/franka_panda.hpp"
 #include "residual_test_util.hpp"
 
 namespace conga {
@@ -76,6 +79,24 @@ TEST(ContainmentResidual, BadArgumentsGiveClearErrors) {
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("ContainmentResidual"), std::string::npos) << e.what();
   }
+}
+
+TEST(ContainmentResidual, RefusesCoincidentEndEffectors) {
+  // One arm twice at the same q: P = 0, so X_d × P = 0 for any X_d (section III-B).
+  const auto rig = robots::dual_panda_rig<double>();
+  const cdts::DualArm<double, 7, 7> system(rig.arm1, rig.arm1);
+  auto ws = cdts::make_workspace(system);
+  Eigen::Matrix<double, 14, 1> q;
+  q << robots::franka_panda_home<double>(), robots::franka_panda_home<double>();
+  const Circle<double> far = circle(std::array{5.0, 0.0, 1.0}, std::array{0.0, 0.0, 1.0}, 0.2);
+  const cdts::ContainmentResidual guarded(ws, far);
+  Eigen::VectorXd r(guarded.rows());
+  Eigen::MatrixXd J(guarded.rows(), 14);
+  EXPECT_FALSE(guarded(q, r, &J));
+  const cdts::ContainmentResidual unguarded(ws, far, 0.0);
+  ASSERT_TRUE(unguarded(q, r, &J));
+  EXPECT_EQ(r.norm(), 0.0);
+  EXPECT_THROW(cdts::ContainmentResidual(ws, far, -1e-3), std::invalid_argument);
 }
 
 }  // namespace

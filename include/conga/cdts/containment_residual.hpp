@@ -5,7 +5,8 @@
 /// P = X1 ∧ X2 generates the conformal flow that fixes X1 and X2 and moves every other point
 /// along the circles through both; X_d × P is the rate at which that flow changes X_d, so it is
 /// zero exactly when X_d is carried into itself, i.e. when X_d passes through both end effectors
-/// (and trivially when P = 0, the coincident case of section III-B). X_d in OPNS form: a Circle
+/// (and trivially when P = 0, the coincident case of section III-B, which the residual refuses
+/// closer than min_separation: residual.hpp). X_d in OPNS form: a Circle
 /// (rows: the 10 grade-3 blades), a Sphere or a Plane (grade 4, 5 resp. fewer rows), a Line
 /// (grade 3). The rows are the blades of `blades` in blade order.
 #include "conga/cdts/residual.hpp"
@@ -23,11 +24,21 @@ class ContainmentResidual : public Residual<ContainmentResidual<T, N1, N2, Primi
   static constexpr int rows_at_compile_time = mask_size(blades);
   static_assert(rows_at_compile_time > 0, "X_d × P is identically zero for this type");
 
+  /// `min_separation` [m]: below this |x1 − x2| the residual refuses to evaluate (the
+  /// coincident zero, see residual.hpp); 0 turns the check off.
   ContainmentResidual(SharedWorkspace<T, N1, N2> workspace,
-                      const Multivector<T, Primitive>& primitive)
-      : Base(std::move(workspace)), primitive_(primitive) {
+                      const Multivector<T, Primitive>& primitive,
+                      double min_separation = kDefaultMinSeparation)
+      : Base(std::move(workspace)),
+        primitive_(primitive),
+        min_separation_(
+            residual_detail::checked_min_separation(min_separation, "ContainmentResidual")) {
     residual_detail::check_argument(primitive, "ContainmentResidual", "the primitive X_d");
   }
+
+  [[nodiscard]] double min_separation() const noexcept { return min_separation_; }
+  /// False while the end effectors are closer than min_separation().
+  bool evaluable(Workspace& ws) const { return residual_detail::separated(ws, min_separation_); }
 
   template <class R, class J>
   void evaluate(Workspace& ws, R&& r, J* J_r_q) const {
@@ -38,6 +49,7 @@ class ContainmentResidual : public Residual<ContainmentResidual<T, N1, N2, Primi
 
  private:
   Multivector<T, Primitive> primitive_;
+  double min_separation_;
   /// dP ↦ X_d × dP as a matrix (eq. 20), fixed for the residual's lifetime.
   Eigen::Matrix<T, rows_at_compile_time, 10> map_ =
       left_product_matrix<ProductKind::commutator, masks::point_pair, blades>(primitive_);
@@ -45,6 +57,9 @@ class ContainmentResidual : public Residual<ContainmentResidual<T, N1, N2, Primi
 
 template <class T, int N1, int N2, Mask Primitive>
 ContainmentResidual(SharedWorkspace<T, N1, N2>, const Multivector<T, Primitive>&)
+    -> ContainmentResidual<T, N1, N2, Primitive>;
+template <class T, int N1, int N2, Mask Primitive>
+ContainmentResidual(SharedWorkspace<T, N1, N2>, const Multivector<T, Primitive>&, double)
     -> ContainmentResidual<T, N1, N2, Primitive>;
 
 }  // namespace conga::cdts

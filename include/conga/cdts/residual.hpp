@@ -15,8 +15,16 @@
 /// Jacobians, relative/absolute motors and pointpair are computed once for all of them. Each call
 /// returns false when the value or Jacobian has a non-finite entry. No heap allocation per call
 /// for compile-time joint counts.
+///
+/// Residuals built on the cooperative pointpair P = X1 ∧ X2 (cooperative reaching, containment)
+/// vanish wherever the end effectors coincide, whatever the target (section III-B): a solver
+/// asked to make them zero can do so by bringing the hands together. They refuse to evaluate
+/// (return false, so a solver treats the point as outside the domain) while |x1 − x2| is below
+/// their `min_separation` (default kDefaultMinSeparation), so such a solve ends stalled,
+/// infeasible or numerical_failure instead of `converged` at the degenerate zero.
 #include <Eigen/Core>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -38,7 +46,35 @@ template <class T, int N1, int N2>
   return std::make_shared<DualArmWorkspace<T, N1, N2>>(system);
 }
 
+/// Default |x1 − x2| [m] below which the pointpair residuals refuse to evaluate: two end
+/// effectors closer than a millimetre span no pointpair a target could be measured against.
+inline constexpr double kDefaultMinSeparation = 1e-3;
+
 namespace residual_detail {
+
+/// Checks a residual's min_separation argument (finite and ≥ 0; 0 turns the check off).
+inline double checked_min_separation(double value, const char* who) {
+  if (!(value >= 0.0) || !std::isfinite(value))
+    throw std::invalid_argument(std::string("conga::cdts::") + who +
+                                ": min_separation must be finite and non-negative, got " +
+                                std::to_string(value));
+  return value;
+}
+
+/// True when the end effectors of `ws` are at least `min_separation` apart (value part only for
+/// autodiff scalars; a NaN position is left to the finiteness check of the result).
+template <class Workspace>
+inline bool separated(Workspace& ws, double min_separation) {
+  if (min_separation == 0.0) return true;
+  const auto& X1 = ws.point1();
+  const auto& X2 = ws.point2();
+  double squared = 0.0;
+  for (int i = 0; i < 3; ++i) {
+    const double d = kinematics_detail::value_of(X1[i]) - kinematics_detail::value_of(X2[i]);
+    squared += d * d;
+  }
+  return !(squared < min_separation * min_separation);
+}
 
 template <class R, class MV>
 inline void write_value(R& r, const MV& x) {
@@ -75,7 +111,8 @@ inline void check_argument(const Multivector<T, M>& x,
 
 /// CRTP base: holds the shared workspace and provides the solver-facing call operator.
 /// `Derived` implements `template <class R, class J> void evaluate(Workspace&, R&& r, J* J_r_q)
-/// const` and `static constexpr int rows_at_compile_time`.
+/// const` and `static constexpr int rows_at_compile_time`, and may implement `bool
+/// evaluable(Workspace&) const` (false: the call operator fills r with NaN and returns false).
 template <class Derived, class T, int N1, int N2>
 class Residual {
  public:
@@ -106,7 +143,14 @@ class Residual {
                ? " and " + std::to_string(J_r_q->rows()) + " x " + std::to_string(J_r_q->cols())
                : std::string()));
     workspace_->set_configuration(q);
-    static_cast<const Derived&>(*this).evaluate(*workspace_, r, J_r_q);
+    const Derived& self = static_cast<const Derived&>(*this);
+    if constexpr (requires { self.evaluable(*workspace_); }) {
+      if (!self.evaluable(*workspace_)) {
+        r.setConstant(T(std::numeric_limits<double>::quiet_NaN()));
+        return false;
+      }
+    }
+    self.evaluate(*workspace_, r, J_r_q);
     return r.allFinite() && residual_detail::finite(J_r_q);
   }
 

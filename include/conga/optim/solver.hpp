@@ -42,13 +42,15 @@ class Solver {
   /// ‖c‖ counts as stationary (no first-order direction reduces it) when ‖A_Fᵀc‖∞ is below this
   /// fraction of ‖A‖_F‖c‖₂ (see violation_stationarity). Only then may a solve end `infeasible`.
   static constexpr double kStationaryViolation = 1e-6;
-  /// A vanishing step or cost change is convergence only at a point that is first-order
-  /// stationary to this fraction of the start's projected gradient (at least of 1; with
-  /// constraints, or to ρ‖Aᵀc‖∞): the step also vanishes when the
-  /// damping, not the gradient, makes it small — e.g. after trial points beyond the edge of a
-  /// term's domain were refused — and that point is no KKT point. ≈ √ε, the accuracy to which a
-  /// gradient of a least-squares function can be resolved where the step no longer moves q.
+  /// A vanishing step or cost change is convergence when the damping did not make it small
+  /// (λ ≤ kUndampedDamping: with Marquardt's scaling λD is then at most about the curvature, so
+  /// the step is within a factor of about two of the Gauss–Newton step, and that vanishing is
+  /// stationarity in the model's metric), or else when the projected gradient is below this
+  /// fraction of the start's (at least of 1; with constraints, or below ρ‖Aᵀc‖∞). A step also
+  /// vanishes when λ has grown because trial points beyond the edge of a term's domain were
+  /// refused, and that point is no KKT point. ≈ √ε, the resolution of a least-squares gradient.
   static constexpr double kStationarity = 1e-8;
+  static constexpr double kUndampedDamping = 1.0;
 
   using VectorType = Vector<N>;
   using MatrixType = Eigen::Matrix<double, N, N>;
@@ -450,8 +452,9 @@ void Solver<N>::solve(const Problem<N>& problem, VectorType& q, Summary& summary
   const auto small_step = [&](double norm) {
     return norm <= o.parameter_tolerance * (current_.q.norm() + o.parameter_tolerance);
   };
-  // The step-size and cost-change tests end the solve; they count as `converged` only at a
-  // (nearly) stationary point, else the damping, not optimality, ended the progress. With
+  // The step-size and cost-change tests end the solve; they count as `converged` only when the
+  // damping is small or the point (nearly) stationary, else the damping, not optimality, ended
+  // the progress (kStationarity). With
   // constraints, ∇φ carries ρAᵀc from the multiplier estimate y + ρc; a c within the
   // constraint tolerance leaves that much of the gradient unresolved (kStationarity).
   const double start_stationarity = std::max(
@@ -462,7 +465,7 @@ void Solver<N>::solve(const Problem<N>& problem, VectorType& q, Summary& summary
       work_.noalias() = current_.A.transpose() * current_.c;
       allowed = std::max(allowed, rho_ * work_.template lpNorm<Eigen::Infinity>());
     }
-    if (projected_norm(current_.q, grad_) <= allowed) {
+    if (lambda_ <= kUndampedDamping || projected_norm(current_.q, grad_) <= allowed) {
       status = Status::converged;
       message = which;
     } else {
