@@ -4,7 +4,8 @@
 // prints the numbers.
 //
 //   conga_demo [OUTPUT_DIR] [--solver lm|ceres]     (default: ./conga-demo-output)
-// Exit status: 0 every claim holds, 2 a claim was not met, 1 error.
+// Exit status: 0 every claim holds (and the pictures were written, or conga was built without the
+// renderer), 2 a claim was not met, 3 the pictures could not be written, 1 error.
 #include <cstdio>
 #include <filesystem>
 #include <string>
@@ -90,6 +91,7 @@ int main(int argc, char** argv) try {
                              !align_result.claims_hold() + !plane_result.claims_hold();
 
   std::printf("\nPictures: ");
+  bool pictures_failed = false;
 #if defined(CONGA_EXAMPLES_HAVE_RENDER)
   try {
     fs::create_directories(args.output);
@@ -111,6 +113,8 @@ int main(int argc, char** argv) try {
         folder.string().c_str());
   } catch (const std::exception& e) {
     std::printf("not written: %s\n", e.what());
+    std::fprintf(stderr, "conga_demo: pictures not written: %s\n", e.what());
+    pictures_failed = true;
   }
 #else
   std::printf("not written: %s\n", no_renderer_message());
@@ -120,7 +124,8 @@ int main(int argc, char** argv) try {
     std::printf("\nAll four claims hold.\n");
   else
     std::printf("\n%d of the four claims NOT met (see above).\n", claims_not_met);
-  return claims_not_met == 0 ? 0 : 2;
+  if (claims_not_met != 0) return 2;
+  return pictures_failed ? 3 : 0;
 } catch (const std::exception& e) {
   std::fprintf(stderr, "conga_demo: %s\n", e.what());
   return 1;

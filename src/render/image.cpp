@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "conga/common/atomic_file.hpp"
 #include "conga/render/error.hpp"
 
 namespace conga::render {
@@ -43,7 +44,9 @@ void Image::set_pixel(int x, int y, std::array<std::uint8_t, 4> value) {
   for (std::size_t c = 0; c < 4; ++c) rgba[o + c] = value[c];
 }
 
-// libpng's "simplified API" (1.6): no setjmp, errors come back in png_image::message.
+// libpng's "simplified API" (1.6): no setjmp, errors come back in png_image::message. The PNG is
+// encoded in memory and written through the atomic writer: png_image_write_to_file removes the
+// path when it fails, which lost an existing picture (and unlinked a device node given as path).
 void write_png(const Image& image, const std::filesystem::path& path) {
   if (image.empty() || image.rgba.size() != 4 * image.pixel_count()) {
     throw std::invalid_argument("conga::render::write_png(" + path.string() + "): image is " +
@@ -55,12 +58,25 @@ void write_png(const Image& image, const std::filesystem::path& path) {
   png.width = static_cast<png_uint_32>(image.width);
   png.height = static_cast<png_uint_32>(image.height);
   png.format = PNG_FORMAT_RGBA;
-  const int ok = png_image_write_to_file(&png, path.c_str(), 0, image.rgba.data(),
-                                         static_cast<png_int_32>(4 * image.width), nullptr);
-  if (ok == 0) {
+  const auto stride = static_cast<png_int_32>(4 * image.width);
+  const auto failed = [&](const char* what) {
     const std::string why = png.message;
     png_image_free(&png);
-    throw RenderError("conga::render::write_png: cannot write '" + path.string() + "': " + why);
+    throw RenderError("conga::render::write_png: cannot " + std::string(what) + " '" +
+                      path.string() + "': " + why);
+  };
+  png_alloc_size_t size = 0;
+  if (png_image_write_to_memory(&png, nullptr, &size, 0, image.rgba.data(), stride, nullptr) == 0)
+    failed("encode");
+  std::string encoded(size, '\0');
+  if (png_image_write_to_memory(&png, encoded.data(), &size, 0, image.rgba.data(), stride,
+                                nullptr) == 0)
+    failed("encode");
+  encoded.resize(size);
+  try {
+    write_file_atomically(path.string(), encoded);
+  } catch (const FileWriteError& e) {
+    throw RenderError("conga::render::write_png: " + std::string(e.what()));
   }
 }
 
@@ -71,6 +87,15 @@ Image read_png(const std::filesystem::path& path) {
     const std::string why = png.message;
     png_image_free(&png);
     throw RenderError("conga::render::read_png: cannot read '" + path.string() + "': " + why);
+  }
+  // The header's size is checked before the pixels are allocated: a PNG claiming 10⁶ × 10⁶ pixels
+  // would otherwise end in std::bad_alloc, and one claiming 20000² in 1.6 GB of memory.
+  if (png.width == 0 || png.height == 0 || png.width > static_cast<png_uint_32>(max_image_size) ||
+      png.height > static_cast<png_uint_32>(max_image_size)) {
+    const std::string size = std::to_string(png.width) + "x" + std::to_string(png.height);
+    png_image_free(&png);
+    throw RenderError("conga::render::read_png: '" + path.string() + "' is " + size +
+                      " pixels, outside [1, " + std::to_string(max_image_size) + "] per side");
   }
   png.format = PNG_FORMAT_RGBA;
   Image image(static_cast<int>(png.width), static_cast<int>(png.height));

@@ -455,6 +455,9 @@ Renderer::Renderer(Renderer&&) noexcept = default;
 Renderer& Renderer::operator=(Renderer&&) noexcept = default;
 
 Image Renderer::render(const Scene& scene, const Camera& camera, int width, int height) {
+  if (!impl_)
+    throw std::logic_error(
+        "conga::render::Renderer::render: this Renderer was moved from (it has no GL context)");
   if (width < 1 || height < 1 || width > max_image_size || height > max_image_size) {
     throw std::invalid_argument("conga::render::Renderer::render: image size " +
                                 std::to_string(width) + "x" + std::to_string(height) +
@@ -470,17 +473,24 @@ Image Renderer::render(const Scene& scene, const Camera& camera, int width, int 
   return impl_->render(scene, camera, width, height);
 }
 
+namespace {
+const std::string& no_string() noexcept {
+  static const std::string empty;
+  return empty;
+}
+}  // namespace
+
 const std::string& Renderer::renderer_string() const noexcept {
-  return impl_->renderer_string;
+  return impl_ ? impl_->renderer_string : no_string();
 }
 const std::string& Renderer::version_string() const noexcept {
-  return impl_->version_string;
+  return impl_ ? impl_->version_string : no_string();
 }
 Backend Renderer::backend() const noexcept {
-  return impl_->context->backend();
+  return impl_ ? impl_->context->backend() : Backend::automatic;
 }
 int Renderer::samples() const noexcept {
-  return impl_->samples;
+  return impl_ ? impl_->samples : 0;
 }
 
 }  // namespace conga::render

@@ -2,6 +2,8 @@
 // and writes the four pictures into the folder it names (default ./conga-demo-output).
 #include <gtest/gtest.h>
 
+#include <fstream>
+
 #include "examples/example_runner.hpp"
 
 namespace {
@@ -43,6 +45,19 @@ TEST(Demo, DefaultFolderIsUnderTheCurrentDirectory) {
       run_program("cd '" + dir.string() + "' && '" + std::string(CONGA_DEMO_PROGRAM) + "'");
   EXPECT_NE(run.exit_code, 1) << run.output;
   if (CONGA_TEST_HAVE_RENDER) expect_pictures(dir / "conga-demo-output", run.output);
+}
+
+TEST(Demo, PicturesThatCannotBeWrittenGiveExitStatusThree) {
+  // Regression (issue 17): the demo exited 0 when it could not write its pictures.
+  if (!CONGA_TEST_HAVE_RENDER) GTEST_SKIP() << "conga was built without the renderer";
+  const fs::path dir = scratch_directory("demo_unwritable");
+  const fs::path in_the_way = dir / "pictures";
+  std::ofstream(in_the_way) << "a file where the folder should be\n";
+  const ProgramRun run =
+      run_program("'" + std::string(CONGA_DEMO_PROGRAM) + "' '" + in_the_way.string() + "'");
+  EXPECT_EQ(run.exit_code, 3) << run.output;
+  EXPECT_NE(run.output.find("not written"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("All four claims hold."), std::string::npos) << run.output;
 }
 
 }  // namespace

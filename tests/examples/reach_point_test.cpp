@@ -105,6 +105,25 @@ TEST(ReachPointProgram, RejectsUnknownOptions) {
   EXPECT_NE(run.output.find("unknown solver 'x'"), std::string::npos) << run.output;
 }
 
+TEST(ReachPointProgram, RejectsAnEmptyPathAndOnePathForBothOutputs) {
+  // Regression (issue 17): `--json ""` was silently ignored, and `--json X --png X` overwrote one
+  // output with the other.
+  const std::string program = "'" + std::string(CONGA_REACH_POINT_PROGRAM) + "'";
+  ProgramRun run = run_program(program + " --json ''");
+  EXPECT_EQ(run.exit_code, 1) << run.output;
+  EXPECT_NE(run.output.find("--json needs a non-empty path"), std::string::npos) << run.output;
+  run = run_program(program + " --png ''");
+  EXPECT_EQ(run.exit_code, 1) << run.output;
+  const std::filesystem::path dir = scratch_directory("reach_point_same_path");
+  const std::string same = (dir / "out").string();
+  run =
+      run_program(program + " --json '" + same + "' --png '" + (dir / "." / "out").string() + "'");
+  EXPECT_EQ(run.exit_code, 1) << run.output;
+  EXPECT_NE(run.output.find("--json and --png name the same file"), std::string::npos)
+      << run.output;
+  EXPECT_FALSE(std::filesystem::exists(same));
+}
+
 // ---- edge cases --------------------------------------------------------------------------------
 
 const examples::Rig& rig() {

@@ -1,7 +1,18 @@
 #include "conga/render/image.hpp"
 
+#include <array>
+#include <csignal>
+#include <cstdint>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <new>
 #include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <sys/resource.h>
+#include <sys/stat.h>
 
 #include <gtest/gtest.h>
 
@@ -62,6 +73,107 @@ TEST(Image, WritingAnEmptyImageOrToABadPathFails) {
   EXPECT_THROW(write_png(Image(), std::filesystem::path(test::output_dir()) / "empty.png"),
                std::invalid_argument);
   EXPECT_THROW(write_png(Image(2, 2), "/nonexistent-directory/x.png"), RenderError);
+}
+
+std::string read_bytes(const std::filesystem::path& path) {
+  std::ifstream file(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>()};
+}
+
+TEST(Image, AFailedPngWriteLeavesTheOldFileIntact) {
+  // Regression (issue 17): png_image_write_to_file truncates the target and removes it when the
+  // write fails, so an existing picture was lost. A file-size limit makes the write fail part way
+  // (root included).
+  const std::filesystem::path path = std::filesystem::path(test::output_dir()) / "keep.png";
+  write_png(Image(4, 4, {1, 2, 3, 255}), path);
+  const std::string before = read_bytes(path);
+  Image noisy(512, 512);  // incompressible: far beyond the limit below
+  std::uint32_t state = 12345;
+  for (std::uint8_t& byte : noisy.rgba) {
+    state = state * 1664525u + 1013904223u;
+    byte = static_cast<std::uint8_t>(state >> 24);
+  }
+  rlimit saved{};
+  ASSERT_EQ(::getrlimit(RLIMIT_FSIZE, &saved), 0);
+  rlimit small = saved;
+  small.rlim_cur = 8192;
+  const auto old_handler = std::signal(SIGXFSZ, SIG_IGN);
+  ASSERT_EQ(::setrlimit(RLIMIT_FSIZE, &small), 0);
+  bool threw = false;
+  try {
+    write_png(noisy, path);
+  } catch (const RenderError& error) {
+    threw = true;
+    EXPECT_NE(std::string(error.what()).find("keep.png"), std::string::npos) << error.what();
+  }
+  ::setrlimit(RLIMIT_FSIZE, &saved);
+  std::signal(SIGXFSZ, old_handler);
+  EXPECT_TRUE(threw);
+  ASSERT_TRUE(std::filesystem::exists(path));
+  EXPECT_EQ(read_bytes(path), before);
+}
+
+TEST(Image, APngWriteRefusesADeviceNode) {
+  // Regression (issue 17): as root, a failed write to a device node given as the path unlinked
+  // the node; now a non-regular file in the way is refused before anything is written.
+  try {
+    write_png(Image(2, 2), "/dev/null");
+    ADD_FAILURE() << "no exception";
+  } catch (const RenderError& error) {
+    EXPECT_NE(std::string(error.what()).find("not a regular file"), std::string::npos)
+        << error.what();
+  }
+  struct stat status {};
+  ASSERT_EQ(::stat("/dev/null", &status), 0);
+  EXPECT_TRUE(S_ISCHR(status.st_mode));
+}
+
+/// A PNG of one IHDR chunk claiming width × height pixels (and nothing else: no pixel data).
+void write_png_header(const std::filesystem::path& path,
+                      std::uint32_t width,
+                      std::uint32_t height) {
+  const auto crc32 = [](const std::vector<std::uint8_t>& bytes) {
+    std::uint32_t crc = 0xffffffffu;
+    for (const std::uint8_t b : bytes) {
+      crc ^= b;
+      for (int k = 0; k < 8; ++k) crc = (crc >> 1) ^ (0xedb88320u & (0u - (crc & 1u)));
+    }
+    return ~crc;
+  };
+  const auto big_endian = [](std::vector<std::uint8_t>& out, std::uint32_t v) {
+    for (int shift = 24; shift >= 0; shift -= 8)
+      out.push_back(static_cast<std::uint8_t>(v >> shift));
+  };
+  std::vector<std::uint8_t> chunk = {'I', 'H', 'D', 'R'};
+  big_endian(chunk, width);
+  big_endian(chunk, height);
+  for (const std::uint8_t b : {8, 6, 0, 0, 0}) chunk.push_back(b);  // 8-bit RGBA, no interlace
+  std::vector<std::uint8_t> file = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  big_endian(file, 13);
+  file.insert(file.end(), chunk.begin(), chunk.end());
+  big_endian(file, crc32(chunk));
+  std::ofstream(path, std::ios::binary)
+      .write(reinterpret_cast<const char*>(file.data()), static_cast<std::streamsize>(file.size()));
+}
+
+TEST(Image, ReadingAPngWhoseHeaderClaimsAHugeSizeFailsBeforeAllocating) {
+  // Regression (issue 17): 10⁶ × 10⁶ ended in std::bad_alloc, 20000² filled 1.6 GB first.
+  for (const auto [w, h] :
+       {std::array<std::uint32_t, 2>{1000000, 1000000}, {20000, 20000}, {8193, 1}}) {
+    const std::filesystem::path path = std::filesystem::path(test::output_dir()) / "huge.png";
+    write_png_header(path, w, h);
+    try {
+      (void)read_png(path);
+      ADD_FAILURE() << w << "x" << h << " accepted";
+    } catch (const RenderError& error) {
+      EXPECT_NE(std::string(error.what()).find(std::to_string(w) + "x" + std::to_string(h)),
+                std::string::npos)
+          << error.what();
+      EXPECT_NE(std::string(error.what()).find("8192"), std::string::npos) << error.what();
+    } catch (const std::bad_alloc&) {
+      ADD_FAILURE() << w << "x" << h << ": std::bad_alloc";
+    }
+  }
 }
 
 }  // namespace

@@ -2,6 +2,8 @@
 
 #include <limits>
 #include <stdexcept>
+#include <string>
+#include <utility>
 
 #include <gtest/gtest.h>
 
@@ -42,6 +44,26 @@ TEST(Renderer, RejectsZeroNegativeAndHugeSizes) {
     }
   }
   EXPECT_NO_THROW((void)renderer.render(scene, camera, 1, 1));
+}
+
+TEST(Renderer, AMovedFromRendererGivesAClearError) {
+  // Regression (issue 17): render() on a moved-from Renderer dereferenced null.
+  test::pin_llvmpipe();
+  RendererOptions options;
+  options.backend = Backend::osmesa;
+  options.log_renderer = false;
+  Renderer original(options);
+  Renderer moved(std::move(original));
+  const Camera camera = Camera::preset(CameraPreset::front);
+  try {
+    (void)original.render(Scene(), camera, 8, 8);  // NOLINT(bugprone-use-after-move): the point
+    ADD_FAILURE() << "no exception";
+  } catch (const std::logic_error& error) {
+    EXPECT_NE(std::string(error.what()).find("moved from"), std::string::npos) << error.what();
+  }
+  EXPECT_EQ(original.renderer_string(), "");
+  EXPECT_EQ(original.samples(), 0);
+  EXPECT_EQ(moved.render(Scene(), camera, 8, 8).width, 8);
 }
 
 TEST(Renderer, RejectsAnInvalidCamera) {

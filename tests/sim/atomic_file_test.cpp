@@ -11,6 +11,7 @@
 #include <csignal>
 
 #include <sys/resource.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 namespace conga::sim {
@@ -120,6 +121,36 @@ TEST(AtomicFile, ADirectoryInTheWayIsNotReplaced) {
   EXPECT_THROW(write_file_atomically((dir.path / "target").string(), "x"), FileWriteError);
   EXPECT_TRUE(fs::is_directory(dir.path / "target"));
   EXPECT_EQ(dir.entries(), 1);
+}
+
+TEST(AtomicFile, ANonRegularFileInTheWayIsRefused) {
+  // Regression (issue 17): renaming over a device node would replace the node itself (and
+  // libpng's writer unlinked it on failure when run as root).
+  try {
+    write_file_atomically("/dev/null", "x");
+    ADD_FAILURE() << "no exception";
+  } catch (const FileWriteError& e) {
+    EXPECT_NE(std::string(e.what()).find("not a regular file"), std::string::npos) << e.what();
+    EXPECT_EQ(e.path(), "/dev/null");
+  }
+  struct stat status {};
+  ASSERT_EQ(::stat("/dev/null", &status), 0);
+  EXPECT_TRUE(S_ISCHR(status.st_mode));
+}
+
+TEST(AtomicFile, ASymbolicLinkIsFollowedAndKept) {
+  ScratchDirectory dir;
+  const fs::path file = dir.path / "real.json";
+  const fs::path link = dir.path / "link.json";
+  write_file_atomically(file.string(), "old\n");
+  fs::create_symlink(file, link);
+  write_file_atomically(link.string(), "new\n");
+  EXPECT_TRUE(fs::is_symlink(link));
+  EXPECT_EQ(read(file), "new\n");
+  EXPECT_EQ(dir.entries(), 2);
+  fs::remove(file);  // now dangling: refused rather than replaced by a file
+  EXPECT_THROW(write_file_atomically(link.string(), "x"), FileWriteError);
+  EXPECT_TRUE(fs::is_symlink(link));
 }
 
 }  // namespace

@@ -10,6 +10,10 @@
 
 namespace conga::render {
 
+/// Largest accepted image side, pixels: of a rendered image and of a PNG read_png accepts (an
+/// 8192² RGBA image is 256 MiB).
+inline constexpr int max_image_size = 8192;
+
 /// Row-major RGBA8 pixels, top row first, 4 bytes per pixel, no padding:
 /// the pixel (x, y) (x to the right, y down) starts at rgba[4 * (y * width + x)].
 /// Invariant: rgba.size() == 4 * width * height.
@@ -31,12 +35,16 @@ struct Image {
   void set_pixel(int x, int y, std::array<std::uint8_t, 4> value);
 };
 
-/// Writes an 8-bit RGBA PNG. Throws RenderError with the path and libpng's message on failure,
-/// std::invalid_argument for an empty or inconsistent image.
+/// Writes an 8-bit RGBA PNG: encoded in memory, then written to a temporary file beside `path`
+/// and renamed into place (conga/common/atomic_file.hpp), so a failed write leaves an existing
+/// file untouched. Throws RenderError with the path and the reason on failure (also when a
+/// non-regular file such as a device node is in the way), std::invalid_argument for an empty or
+/// inconsistent image.
 void write_png(const Image& image, const std::filesystem::path& path);
 
 /// Reads any PNG libpng understands, converted to 8-bit RGBA. Throws RenderError (with the path)
-/// when the file is missing or not a PNG.
+/// when the file is missing or not a PNG, or when its header claims a side outside
+/// [1, max_image_size] (checked before anything is allocated).
 [[nodiscard]] Image read_png(const std::filesystem::path& path);
 
 }  // namespace conga::render

@@ -14,9 +14,6 @@
 
 namespace conga::render {
 
-/// Largest accepted image side, pixels.
-inline constexpr int max_image_size = 8192;
-
 struct RendererOptions {
   Backend backend = Backend::automatic;
   int samples = 4;  ///< MSAA samples per pixel (1 = none); clamped to what the driver offers
@@ -31,11 +28,13 @@ class Renderer {
   explicit Renderer(const RendererOptions& options = {});
   ~Renderer();
   Renderer(Renderer&&) noexcept;
-  Renderer& operator=(
-      Renderer&&) noexcept;  ///< a moved-from Renderer may only be destroyed or assigned
+  /// A moved-from Renderer may be destroyed or assigned to; render() on it throws
+  /// std::logic_error, and the accessors return "", Backend::automatic and 0.
+  Renderer& operator=(Renderer&&) noexcept;
 
   /// Renders `scene` at width × height pixels. Throws std::invalid_argument for a size outside
-  /// [1, max_image_size] or an invalid camera, RenderError on a GL error. The scene's warnings are
+  /// [1, max_image_size] (image.hpp) or an invalid camera, RenderError on a GL error,
+  /// std::logic_error on a moved-from Renderer. The scene's warnings are
   /// the caller's to read; skipped objects are simply absent.
   [[nodiscard]] Image render(const Scene& scene, const Camera& camera, int width, int height);
 
