@@ -88,8 +88,8 @@ class SeparatedReachingResidual {
   [[nodiscard]] static constexpr int rows() { return 10; }
 
   bool operator()(const Configuration& q, optim::ValueRef r, optim::JacobianRef<14>* J_r_q) const {
-    if (!reach_(q, r, J_r_q)) return false;  // sets the shared workspace to q
-    cdts::DualArmWorkspace<double, 7, 7>& ws = *workspace_;
+    if (!reach_(q, r, J_r_q)) return false;  // sets this thread's workspace to q
+    cdts::DualArmWorkspace<double, 7, 7>& ws = workspace_->for_this_thread();
     const Point<double>& X1 = ws.point1();
     const Point<double>& X2 = ws.point2();
     const Eigen::Vector3d difference(X1[0] - X2[0], X1[1] - X2[1], X1[2] - X2[2]);

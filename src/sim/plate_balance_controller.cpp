@@ -104,13 +104,15 @@ PlateBalanceController::State::State(const Rig& rig,
   model.add_configuration_residual(
       3,
       [this](int node, const Configuration& q, optim::ValueRef r, optim::JacobianRef<14>* J) {
-        workspace->set_configuration(q);
+        // The calling thread's workspace, as the CDTS residuals of this model use it.
+        cdts::DualArmWorkspace<double, 7, 7>& ws = workspace->for_this_thread();
+        ws.set_configuration(q);
         // T_a = 1 − ½ t e∞: t = −2 (coefficients 1…3), the exact midpoint of the TCPs.
-        const Translator<double>& T = workspace->absolute_translator();
+        const Translator<double>& T = ws.absolute_translator();
         const double time = plan_time + node * parameters.dt;
         for (int i = 0; i < 3; ++i) r[i] = -2.0 * T[i + 1] - position_reference[i];
         r[2] -= lift_height(time);
-        if (J != nullptr) *J = -2.0 * workspace->absolute_translator_jacobian().bottomRows<3>();
+        if (J != nullptr) *J = -2.0 * ws.absolute_translator_jacobian().bottomRows<3>();
         return true;
       },
       optim::NodeWeights{p.weight_position, p.weight_position}, "absolute position");

@@ -17,15 +17,23 @@
 /// Jacobian) is computed the first time it is asked for and kept until q changes. Setting a q equal
 /// (bitwise; double and float only) to the current one keeps everything, so several residual terms
 /// sharing one workspace compute the kinematics once per solver evaluation. References returned by
-/// accessors stay valid until the next `set_configuration` with a different q. A workspace is not
-/// thread-safe; use one per thread.
+/// accessors stay valid until the next `set_configuration` with a different q. A workspace used
+/// directly (set_configuration, accessors) is not thread-safe. Shared by the residuals of a problem
+/// that several threads solve at once, each thread evaluates in its own workspace:
+/// `for_this_thread()` gives the first thread that asks this object and every other thread a
+/// private copy made on its first call (the residuals' call operator uses it; residual.hpp).
 ///
 /// Column order of every Jacobian: [q1 | q2], arm 1's N1 joints first.
 #include <Eigen/Core>
+#include <atomic>
+#include <memory>
+#include <mutex>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <type_traits>
 #include <utility>
+#include <vector>
 
 #include "conga/cdts/absolute_motor.hpp"
 #include "conga/cdts/cooperative_pointpair.hpp"
@@ -112,6 +120,25 @@ class DualArmWorkspace {
 
   [[nodiscard]] const System& system() const noexcept { return system_; }
   [[nodiscard]] int dof() const noexcept { return system_.dof(); }
+
+  /// The workspace the calling thread evaluates in: this object for the first thread that calls
+  /// (its owner), a private copy of the same system for every other thread, made on that thread's
+  /// first call (it allocates then, and takes a lock on every call; the owner's path is one atomic
+  /// load). Copies live as long as this object; a thread id the system reuses after a thread
+  /// ended gets that thread's copy. Safe to call from any number of threads at once.
+  DualArmWorkspace& for_this_thread() {
+    const std::thread::id me = std::this_thread::get_id();
+    std::thread::id owner = threads_.owner.load(std::memory_order_acquire);
+    if (owner == me) return *this;
+    if (owner == std::thread::id() &&
+        threads_.owner.compare_exchange_strong(owner, me, std::memory_order_acq_rel))
+      return *this;
+    const std::lock_guard<std::mutex> lock(threads_.mutex);
+    for (auto& [id, copy] : threads_.copies)
+      if (id == me) return *copy;
+    threads_.copies.emplace_back(me, std::make_unique<DualArmWorkspace>(system_));
+    return *threads_.copies.back().second;
+  }
 
   /// Sets q = [q1; q2] (size dof(), else std::invalid_argument). Nothing is computed here.
   /// Non-finite entries are accepted and propagate into the results as NaN (no exception on the
@@ -417,7 +444,19 @@ class DualArmWorkspace {
     mark(bits);
   }
 
+  /// Who evaluates in this object, and the other threads' copies (for_this_thread). A copy of a
+  /// workspace starts with neither: it is a new object that no thread has claimed yet.
+  struct ThreadCopies {
+    std::atomic<std::thread::id> owner{};
+    std::mutex mutex;
+    std::vector<std::pair<std::thread::id, std::unique_ptr<DualArmWorkspace>>> copies;
+    ThreadCopies() = default;
+    ThreadCopies(const ThreadCopies&) {}
+    ThreadCopies& operator=(const ThreadCopies&) { return *this; }
+  };
+
   System system_;
+  ThreadCopies threads_;
   Configuration q_;
   bool has_configuration_ = false;
   unsigned valid_ = 0;

@@ -7,7 +7,9 @@
 /// evaluate one:
 ///
 ///   residual.evaluate(workspace, r, &J);   // at the workspace's current configuration
-///   residual(q, r, &J);                    // sets the shared workspace to q first
+///   residual(q, r, &J);                    // sets the shared workspace to q first (the calling
+///                                          // thread's copy of it:
+///                                          DualArmWorkspace::for_this_thread)
 ///
 /// The second is the term shape of conga::optim::Problem (`bool f(q, ValueRef, JacobianRef*)`),
 /// so `problem.add_residual(residual.rows(), residual)` or `add_constraint` works as is. Several
@@ -142,15 +144,18 @@ class Residual {
           (J_r_q != nullptr
                ? " and " + std::to_string(J_r_q->rows()) + " x " + std::to_string(J_r_q->cols())
                : std::string()));
-    workspace_->set_configuration(q);
+    // The calling thread's workspace: a const problem may be solved from several threads at
+    // once, and the caches must not be shared between them (dual_arm.hpp, for_this_thread).
+    Workspace& ws = workspace_->for_this_thread();
+    ws.set_configuration(q);
     const Derived& self = static_cast<const Derived&>(*this);
-    if constexpr (requires { self.evaluable(*workspace_); }) {
-      if (!self.evaluable(*workspace_)) {
+    if constexpr (requires { self.evaluable(ws); }) {
+      if (!self.evaluable(ws)) {
         r.setConstant(T(std::numeric_limits<double>::quiet_NaN()));
         return false;
       }
     }
-    self.evaluate(*workspace_, r, J_r_q);
+    self.evaluate(ws, r, J_r_q);
     return r.allFinite() && residual_detail::finite(J_r_q);
   }
 
