@@ -814,5 +814,73 @@ TEST(ExpLogScalarTypes, JetDerivativesEqualAnalyticJacobians) {
 }
 #endif
 
+// ---- extreme scales
+// ------------------------------------------------------------------------------
+
+TEST(ExpLog, LogIsScaleInvariantAtExtremeScales) {
+  // Regression (issue 17): log(s·M) threw domain_error at s = 1e-20 and was NaN from s = 1e160,
+  // although log(λM) = log(M) for every λ ≠ 0.
+  std::mt19937 rng(1717);
+  for (int t = 0; t < 20; ++t) {
+    const Motor<double> M = random_unit_motor(rng, 3.0);
+    Jacobian<double, 6, 8> J, J_decoupled;
+    const MotorBivector<double> B = log(M, &J);
+    const MotorBivector<double> B_decoupled = log_decoupled(M, &J_decoupled);
+    for (const double s : {1e-300, 1e-100, 1e-20, -1e-20, 1e160, 1e300}) {
+      Motor<double> scaled = M;
+      for (auto& c : scaled.c) c *= s;
+      Jacobian<double, 6, 8> Js, Js_decoupled;
+      const MotorBivector<double> Bs = log(scaled, &Js);
+      const MotorBivector<double> Bs_decoupled = log_decoupled(scaled, &Js_decoupled);
+      for (int i = 0; i < 6; ++i) {
+        EXPECT_NEAR(Bs[i], B[i], 1e-14) << "s = " << s;
+        EXPECT_NEAR(Bs_decoupled[i], B_decoupled[i], 1e-14) << "s = " << s;
+      }
+      // ∂log(sM)/∂(sM) = J(M)/s: compare J(sM)·s with J(M).
+      for (std::size_t k = 0; k < J.data.size(); ++k) {
+        EXPECT_NEAR(Js.data[k] * s, J.data[k], 1e-12 * (1.0 + std::abs(J.data[k]))) << s;
+        EXPECT_NEAR(Js_decoupled.data[k] * s, J_decoupled.data[k],
+                    1e-12 * (1.0 + std::abs(J_decoupled.data[k])))
+            << s;
+      }
+    }
+  }
+}
+
+TEST(ExpLog, ExpOfAHugeBivectorIsAFiniteUnitMotor) {
+  // Regression (issue 17): exp of a bivector of norm 1e300 was not finite (θ² overflowed).
+  for (const double size : {1e101, 1e150, 1e200, 1e300}) {
+    const MotorBivector<double> B({0.48 * size, -0.6 * size, 0.64 * size, 0.3, -0.2, 0.1});
+    Jacobian<double, 8, 6> J, J_decoupled;
+    const Motor<double> M = exp(B, &J);
+    const Motor<double> M_decoupled = exp_decoupled(B, &J_decoupled);
+    for (const Motor<double>& X : {M, M_decoupled}) {
+      const Motor<double> one = X * ~X;
+      EXPECT_NEAR(one[0], 1.0, 1e-14) << size;
+      for (int i = 1; i < 8; ++i) EXPECT_NEAR(one[i], 0.0, 1e-14) << size;
+    }
+    for (int i = 0; i < 4; ++i) EXPECT_NEAR(M_decoupled[i], M[i], 1e-15);  // the same rotor
+    for (const double c : J.data) EXPECT_TRUE(std::isfinite(c)) << size;
+    for (const double c : J_decoupled.data) EXPECT_TRUE(std::isfinite(c)) << size;
+  }
+}
+
+TEST(ExpLog, LargeAngleFormulasAgreeWithTheOrdinaryOnes) {
+  // The branch taken above |β|² = 1e200 rewrites the same terms with the unit axis; at ordinary
+  // angles both must give the same motor and Jacobian.
+  std::mt19937 rng(99);
+  std::uniform_real_distribution<double> coefficient(-2.0, 2.0);
+  for (int t = 0; t < 50; ++t) {
+    std::array<double, 6> b;
+    for (double& c : b) c = coefficient(rng);
+    Jacobian<double, 8, 6> J, J_large;
+    const std::array<double, 8> m = detail::exp_screw(b, &J);
+    const std::array<double, 8> m_large = detail::exp_screw_large(b, &J_large);
+    for (int i = 0; i < 8; ++i)
+      EXPECT_NEAR(m_large[static_cast<std::size_t>(i)], m[static_cast<std::size_t>(i)], 1e-14);
+    for (std::size_t k = 0; k < J.data.size(); ++k) EXPECT_NEAR(J_large.data[k], J.data[k], 1e-13);
+  }
+}
+
 }  // namespace
 }  // namespace conga

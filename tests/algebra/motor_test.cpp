@@ -1,6 +1,10 @@
 // Motors: unit norm, composition order, conversions to matrices, isometries and dual quaternions.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
+#include <random>
+
 #include "conga/algebra/eigen.hpp"
 #include "test_util.hpp"
 
@@ -110,6 +114,44 @@ TEST(Motor, NormalizedRestoresTheUnitConstraint) {
   }
   const Motor<double> zero{};
   EXPECT_EQ(normalized(zero)[0], 1.0);
+}
+
+TEST(Motor, NormalizedIsScaleInvariantAtExtremeScales) {
+  // Regression (issue 17): normalized(s·M) was the identity at s = 1e-300 (float: 1e-30) and NaN
+  // from s = 1e160 (float: 1e20): the squares of the coefficients under- or overflowed.
+  std::mt19937 rng(17);
+  for (int t = 0; t < 20; ++t) {
+    const Motor<double> M = test::random_motor(rng);
+    const Motor<double> reference = normalized(M);
+    for (const double s : {1e-300, 1e-200, 1e-100, 1e100, 1e160, 1e200, 1e300}) {
+      Motor<double> scaled = M;
+      for (auto& c : scaled.c) c *= s;
+      const Motor<double> N = normalized(scaled);
+      for (int i = 0; i < 8; ++i) EXPECT_NEAR(N[i], reference[i], 1e-15) << "s = " << s;
+    }
+    Motor<float> Mf;
+    for (int i = 0; i < 8; ++i) Mf[i] = static_cast<float>(M[i]);
+    const Motor<float> reference_f = normalized(Mf);
+    for (const float s : {1e-30f, 1e-20f, 1e20f, 1e30f}) {
+      Motor<float> scaled = Mf;
+      for (auto& c : scaled.c) c *= s;
+      const Motor<float> N = normalized(scaled);
+      for (int i = 0; i < 8; ++i) EXPECT_NEAR(N[i], reference_f[i], 1e-6f) << "s = " << s;
+    }
+  }
+}
+
+TEST(Motor, RotorAxisOfAnyFiniteLength) {
+  // Regression (issue 17): an axis of length 1e200 gave a non-unit rotor (its length overflowed)
+  // and one of length 1e-200 the identity (it underflowed to zero).
+  const Rotor<double> reference = rotor(0.48, -0.6, 0.64, 1.1);
+  for (const double s : {1e-300, 1e-200, 1e-100, 1e100, 1e200, 1e300}) {
+    const Rotor<double> R = rotor(0.48 * s, -0.6 * s, 0.64 * s, 1.1);
+    for (int i = 0; i < 4; ++i) EXPECT_NEAR(R[i], reference[i], 1e-15) << "s = " << s;
+  }
+  const Rotor<double> none = rotor(0.0, 0.0, 0.0, 1.1);  // documented: a zero axis is no rotation
+  EXPECT_EQ(none[0], 1.0);
+  EXPECT_TRUE(std::isnan(rotor(std::numeric_limits<double>::infinity(), 0.0, 0.0, 1.1)[1]));
 }
 
 }  // namespace

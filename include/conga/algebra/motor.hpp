@@ -6,7 +6,9 @@
 /// motion. Composition is the geometric product: (M1 M2) X (M1 M2)~ applies M2 first.
 #include <array>
 #include <cmath>
+#include <cstddef>
 
+#include "conga/algebra/detail/scaled_norm.hpp"
 #include "conga/algebra/operations.hpp"
 #include "conga/algebra/rotor.hpp"
 #include "conga/algebra/translator.hpp"
@@ -29,7 +31,8 @@ template <class T>
 }
 /// Rotation by `angle` about `axis` through the origin, then translation by t.
 template <class T>
-[[nodiscard]] Motor<T> motor(const std::array<T, 3>& axis, const T& angle,
+[[nodiscard]] Motor<T> motor(const std::array<T, 3>& axis,
+                             const T& angle,
                              const std::array<T, 3>& t) {
   return motor(rotor(axis[0], axis[1], axis[2], angle), t);
 }
@@ -47,17 +50,35 @@ template <class T>
   return {T(-2) * t[4], T(-2) * t[5], T(-2) * t[6]};
 }
 
+namespace detail {
+/// The closest unit motor to m, given a2 = |rotor part|² > 0 (see normalized).
+template <class T>
+[[nodiscard]] Motor<T> normalize_motor(const std::array<T, 8>& m, const T& a2) {
+  using std::sqrt;
+  const T k = (m[0] * m[7] - m[1] * m[4] - m[2] * m[5] - m[3] * m[6]) / a2;
+  const T inv = T(1) / sqrt(a2);
+  return Motor<T>{{m[0] * inv, m[1] * inv, m[2] * inv, m[3] * inv, (m[4] + k * m[1]) * inv,
+                   (m[5] + k * m[2]) * inv, (m[6] + k * m[3]) * inv, (m[7] - k * m[0]) * inv}};
+}
+}  // namespace detail
+
 /// Closest unit motor: the rotor part scaled to norm 1, and the component of the dual part that
-/// breaks M M̃ = 1 removed. A zero rotor part gives the identity (documented fallback, no NaN).
+/// breaks M M̃ = 1 removed. Scale-invariant: normalized(sM) = normalized(M) for every s > 0 that
+/// keeps sM finite (M is first divided by its rotor part's largest coefficient, so nothing is
+/// squared at 1e-300 or 1e160). An exactly zero rotor part gives the identity (documented
+/// fallback, no NaN); non-finite coefficients give NaN.
 template <class T>
 [[nodiscard]] Motor<T> normalized(const Motor<T>& M) {
   using std::sqrt;
   const T a2 = M[0] * M[0] + M[1] * M[1] + M[2] * M[2] + M[3] * M[3];
-  if (!(a2 > T(0))) return identity_motor<T>();
-  const T k = (M[0] * M[7] - M[1] * M[4] - M[2] * M[5] - M[3] * M[6]) / a2;
-  const T inv = T(1) / sqrt(a2);
-  return Motor<T>{{M[0] * inv, M[1] * inv, M[2] * inv, M[3] * inv, (M[4] + k * M[1]) * inv,
-                   (M[5] + k * M[2]) * inv, (M[6] + k * M[3]) * inv, (M[7] - k * M[0]) * inv}};
+  // Within [1e-150, 1e150] the squares lose nothing (and results stay bit for bit what they
+  // were); outside, divide by the largest rotor coefficient first.
+  if (a2 >= T(1e-150) && a2 <= T(1e150)) return detail::normalize_motor(M.c, a2);
+  const T scale = detail::max_abs(M.c.data(), 4);
+  if (scale == T(0)) return identity_motor<T>();
+  std::array<T, 8> m;
+  for (std::size_t i = 0; i < 8; ++i) m[i] = M.c[i] / scale;
+  return detail::normalize_motor(m, m[0] * m[0] + m[1] * m[1] + m[2] * m[2] + m[3] * m[3]);
 }
 
 /// Unit dual quaternion x = r + ε d with Hamilton quaternions r, d stored (w, x, y, z, w, x, y, z).

@@ -23,6 +23,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "conga/algebra/detail/scaled_norm.hpp"
 #include "conga/algebra/jacobian.hpp"
 
 namespace conga::detail {
@@ -83,10 +84,6 @@ inline constexpr std::array<double, 13> kLogHSeries{
 /// The log's derivative terms g, h use their series for θ² < ½ (closed forms above, where
 /// the cancellation in P and Q costs at most a few ulp).
 inline constexpr double kLogDerivativeSeriesLimit = 0.5;
-
-/// A rotor part {1, e23, e31, e12} whose squared norm is below this has no logarithm (it is not a
-/// motor); the logarithm throws std::domain_error rather than dividing by ~0.
-inline constexpr double kMinRotorNormSquared = 1.1754943508222875e-38;  // smallest normal float
 
 /// Horner evaluation of Σ c[k] z^k.
 template <class T, std::size_t N>
@@ -204,18 +201,88 @@ template <class T>
   return h;
 }
 
+/// What the logarithms work on: the motor, divided by its rotor part's largest coefficient when
+/// the squared norm r2 of that part would lose digits (outside [1e-150, 1e150]); both logs are
+/// invariant under M → λM, so only their Jacobians change, by 1/scale.
 template <class T>
-[[nodiscard]] inline T rotor_norm_squared_checked(const std::array<T, 8>& m, const char* what) {
-  const T r2 = m[0] * m[0] + m[1] * m[1] + m[2] * m[2] + m[3] * m[3];
-  if (r2 < T(kMinRotorNormSquared)) {
+struct LogInput {
+  std::array<T, 8> m;
+  T r2;
+  T scale;
+  bool scaled;
+};
+
+/// Throws std::domain_error naming `what` when the rotor part is exactly zero (no motor, no
+/// logarithm at any scale).
+template <class T>
+[[nodiscard]] inline LogInput<T> prepare_log_input(const std::array<T, 8>& motor,
+                                                   const char* what) {
+  const T r2 =
+      motor[0] * motor[0] + motor[1] * motor[1] + motor[2] * motor[2] + motor[3] * motor[3];
+  if (r2 >= T(1e-150) && r2 <= T(1e150)) return {motor, r2, T(1), false};
+  const T scale = max_abs(motor.data(), 4);
+  if (scale == T(0)) {
     throw std::domain_error(std::string(what) +
-                            ": the motor's rotor part {1, e23, e31, e12} is zero (squared norm "
-                            "below 1.2e-38), so it is not a motor and has no logarithm");
+                            ": the motor's rotor part {1, e23, e31, e12} is zero, so it is not a "
+                            "motor and has no logarithm");
   }
-  return r2;
+  LogInput<T> in{motor, T(0), scale, true};
+  for (T& c : in.m) c = c / scale;
+  in.r2 = in.m[0] * in.m[0] + in.m[1] * in.m[1] + in.m[2] * in.m[2] + in.m[3] * in.m[3];
+  return in;
 }
 
 // ---- screw chart -----------------------------------------------------------------------------
+
+/// Above this |β|², θ² and the products of c2, c3 with β (c2 ~ 1/θ², p β ~ θ²) would overflow
+/// before they cancel (|β| = 1e300 gave a non-finite motor): the exponentials then use the unit
+/// axis u = β/θ, with θ taken by detail::scaled_norm.
+inline constexpr double kLargeTheta2 = 1e200;
+
+/// exp_screw for |β|² > kLargeTheta2 (or NaN): the same formulas with β = θu, c2 θ² = C − S and
+/// c3 θ³ = 3(S − C)/θ − sin θ (S = sin θ/θ, C = cos θ), every term of the size of the result.
+template <class T>
+[[nodiscard]] inline std::array<T, 8> exp_screw_large(const std::array<T, 6>& b,
+                                                      Jacobian<T, 8, 6>* J_m_b) {
+  using std::cos;
+  using std::sin;
+  const T theta = scaled_norm(b.data(), 3);
+  const T u[3] = {b[0] / theta, b[1] / theta, b[2] / theta};
+  const T t[3] = {b[3], b[4], b[5]};
+  const T a = u[0] * t[0] + u[1] * t[1] + u[2] * t[2];
+  const T sin_theta = sin(theta);
+  const T C = cos(theta);
+  const T S = sin_theta / theta;
+  std::array<T, 8> m;
+  m[0] = C;
+  for (int i = 0; i < 3; ++i) {
+    m[1 + i] = sin_theta * u[i];
+    m[4 + i] = S * t[i] + (C - S) * a * u[i];
+  }
+  m[7] = sin_theta * a;
+  if (J_m_b) {
+    Jacobian<T, 8, 6>& J = *J_m_b;
+    const T c2_theta = (C - S) / theta;                      // c2 θ
+    const T c3_theta3 = T(3) * (S - C) / theta - sin_theta;  // c3 θ³
+    for (int j = 0; j < 3; ++j) {
+      J(0, j) = -sin_theta * u[j];
+      J(0, 3 + j) = T(0);
+      J(7, j) = (C - S) * a * u[j] + S * t[j];
+      J(7, 3 + j) = sin_theta * u[j];
+    }
+    for (int i = 0; i < 3; ++i) {
+      for (int j = 0; j < 3; ++j) {
+        const T rotor_ij = (i == j ? S : T(0)) + (C - S) * u[i] * u[j];
+        J(1 + i, j) = rotor_ij;
+        J(1 + i, 3 + j) = T(0);
+        J(4 + i, j) = c2_theta * (u[j] * t[i] + t[j] * u[i] + (i == j ? a : T(0))) +
+                      c3_theta3 * a * u[i] * u[j];
+        J(4 + i, 3 + j) = rotor_ij;
+      }
+    }
+  }
+  return m;
+}
 
 /// Screw exponential M = exp(B), B = β + ε β′ (β the e23,e31,e12 part, β′ = −t with t the e∞
 /// coefficients, ε = e123∞): M = E(β) + ε DE(β)[β′]. Defined and smooth for every finite B.
@@ -225,6 +292,7 @@ template <class T>
   const T beta[3] = {b[0], b[1], b[2]};
   const T t[3] = {b[3], b[4], b[5]};
   const T theta2 = beta[0] * beta[0] + beta[1] * beta[1] + beta[2] * beta[2];
+  if (!(theta2 <= T(kLargeTheta2))) return exp_screw_large(b, J_m_b);
   const T p = beta[0] * t[0] + beta[1] * t[1] + beta[2] * t[2];  // ⟨β, t⟩ = −⟨β, β′⟩
   const RotorExpTerms<T> k = rotor_exp_terms(theta2, J_m_b != nullptr);
 
@@ -266,8 +334,9 @@ template <class T>
 template <class T>
 [[nodiscard]] inline std::array<T, 6> log_screw(const std::array<T, 8>& motor,
                                                 Jacobian<T, 6, 8>* J_b_m = nullptr) {
-  const T r2 = rotor_norm_squared_checked(motor, "conga::log");
-  const HemisphereMotor<T> hm = choose_hemisphere(motor);
+  const LogInput<T> in = prepare_log_input(motor, "conga::log");
+  const T r2 = in.r2;
+  const HemisphereMotor<T> hm = choose_hemisphere(in.m);
   const std::array<T, 8>& m = hm.m;
   const T s = m[0];
   const T v[3] = {m[1], m[2], m[3]};
@@ -305,6 +374,9 @@ template <class T>
     if (hm.negated) {
       for (auto& c : J.data) c = -c;  // b(m) = b_chosen(−m)
     }
+    if (in.scaled) {
+      for (auto& c : J.data) c = c / in.scale;  // b(m) = b(m / scale)
+    }
   }
   return b;
 }
@@ -319,8 +391,25 @@ template <class T>
   const T beta[3] = {b[0], b[1], b[2]};
   const T tau[3] = {b[3], b[4], b[5]};
   const T theta2 = beta[0] * beta[0] + beta[1] * beta[1] + beta[2] * beta[2];
-  const RotorExpTerms<T> k = rotor_exp_terms(theta2, false);
-  const T rho[3] = {k.sinc_theta * beta[0], k.sinc_theta * beta[1], k.sinc_theta * beta[2]};
+  // Above kLargeTheta2 (or NaN) the rotor's terms are formed from the unit axis u = β/θ; in
+  // that case c2 β_i β_j is written (C − S) u_i u_j and sinc θ β = sin θ u.
+  const bool large = !(theta2 <= T(kLargeTheta2));
+  RotorExpTerms<T> k{T(0), T(0), T(0), T(0)};
+  T u[3] = {T(0), T(0), T(0)};
+  T rho[3];
+  if (large) {
+    using std::cos;
+    using std::sin;
+    const T theta = scaled_norm(b.data(), 3);
+    for (int i = 0; i < 3; ++i) u[i] = beta[i] / theta;
+    const T sin_theta = sin(theta);
+    k.cos_theta = cos(theta);
+    k.sinc_theta = sin_theta / theta;
+    for (int i = 0; i < 3; ++i) rho[i] = sin_theta * u[i];
+  } else {
+    k = rotor_exp_terms(theta2, false);
+    for (int i = 0; i < 3; ++i) rho[i] = k.sinc_theta * beta[i];
+  }
 
   std::array<T, 8> m;
   m[0] = k.cos_theta;
@@ -338,7 +427,8 @@ template <class T>
     T D[3][3];  // ∂ρ/∂β
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j)
-        D[i][j] = (i == j ? k.sinc_theta : T(0)) + k.c2 * beta[i] * beta[j];
+        D[i][j] = (i == j ? k.sinc_theta : T(0)) +
+                  (large ? (k.cos_theta - k.sinc_theta) * u[i] * u[j] : k.c2 * beta[i] * beta[j]);
     // [τ]× D: row i of the cross-product matrix of τ times D.
     T tauxD[3][3];
     for (int j = 0; j < 3; ++j) {
@@ -349,7 +439,7 @@ template <class T>
     const T rho_cross[3][3] = {
         {T(0), -rho[2], rho[1]}, {rho[2], T(0), -rho[0]}, {-rho[1], rho[0], T(0)}};
     for (int j = 0; j < 3; ++j) {
-      J(0, j) = -k.sinc_theta * beta[j];
+      J(0, j) = large ? -rho[j] : -k.sinc_theta * beta[j];
       J(0, 3 + j) = T(0);
       J(7, j) = tau[0] * D[0][j] + tau[1] * D[1][j] + tau[2] * D[2][j];
       J(7, 3 + j) = rho[j];
@@ -358,7 +448,7 @@ template <class T>
       for (int j = 0; j < 3; ++j) {
         J(1 + i, j) = D[i][j];
         J(1 + i, 3 + j) = T(0);
-        J(4 + i, j) = -k.sinc_theta * tau[i] * beta[j] - tauxD[i][j];
+        J(4 + i, j) = (large ? -tau[i] * rho[j] : -k.sinc_theta * tau[i] * beta[j]) - tauxD[i][j];
         J(4 + i, 3 + j) = (i == j ? k.cos_theta : T(0)) + rho_cross[i][j];
       }
     }
@@ -372,8 +462,9 @@ template <class T>
 template <class T>
 [[nodiscard]] inline std::array<T, 6> log_decoupled(const std::array<T, 8>& motor,
                                                     Jacobian<T, 6, 8>* J_b_m = nullptr) {
-  const T r2 = rotor_norm_squared_checked(motor, "conga::log_decoupled");
-  const HemisphereMotor<T> hm = choose_hemisphere(motor);
+  const LogInput<T> in = prepare_log_input(motor, "conga::log_decoupled");
+  const T r2 = in.r2;
+  const HemisphereMotor<T> hm = choose_hemisphere(in.m);
   const std::array<T, 8>& m = hm.m;
   const T s = m[0];
   const T v[3] = {m[1], m[2], m[3]};
@@ -411,6 +502,9 @@ template <class T>
     }
     if (hm.negated) {
       for (auto& c : J.data) c = -c;
+    }
+    if (in.scaled) {
+      for (auto& c : J.data) c = c / in.scale;  // b(m) = b(m / scale)
     }
   }
   return b;
