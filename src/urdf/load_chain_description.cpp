@@ -14,6 +14,7 @@
 #include <urdf_parser/urdf_parser.h>
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <fstream>
 #include <iterator>
@@ -155,7 +156,7 @@ void Loader::precheck_and_index(std::string_view xml) {
 
   const std::string text(xml);
   TiXmlDocument document;
-  document.Parse(text.c_str());  // as urdfdom calls it
+  const char* const parsed_to = document.Parse(text.c_str());  // as urdfdom calls it
   if (document.Error()) {
     std::string what = "not well-formed XML: ";
     if (document.ErrorId() == TiXmlBase::TIXML_ERROR_DOCUMENT_EMPTY) {
@@ -177,6 +178,35 @@ void Loader::precheck_and_index(std::string_view xml) {
       what += " (found <" + std::string(top->Value()).substr(0, 60) + ">)";
     }
     fail("<robot>", what + ": not a URDF");
+  }
+  // Exactly one top-level element, the <robot>: a second <robot> or any other element or text
+  // before or after it would otherwise be ignored without a word.
+  for (const TiXmlNode* node = document.FirstChild(); node != nullptr; node = node->NextSibling()) {
+    if (node == robot) continue;
+    const int type = node->Type();
+    if (type == TiXmlNode::TINYXML_COMMENT || type == TiXmlNode::TINYXML_DECLARATION ||
+        type == TiXmlNode::TINYXML_UNKNOWN)  // <!DOCTYPE …>
+      continue;
+    std::string what;
+    if (type == TiXmlNode::TINYXML_ELEMENT) {
+      what = "a second top-level element <" +
+             std::string(node->Value() != nullptr ? node->Value() : "").substr(0, 60) + ">";
+    } else {
+      what = "text or markup outside the <robot> element";
+    }
+    if (node->Row() > 0) what += " (line " + std::to_string(node->Row()) + ")";
+    fail("<robot>", what + ": a URDF has exactly one top-level <robot>");
+  }
+  // TinyXML stops, without an error, at text that does not start a node.
+  if (parsed_to != nullptr) {
+    std::size_t offset = static_cast<std::size_t>(parsed_to - text.c_str());
+    while (offset < text.size() && std::isspace(static_cast<unsigned char>(text[offset]))) ++offset;
+    if (offset < text.size()) {
+      const auto line =
+          1 + std::count(text.begin(), text.begin() + static_cast<long>(offset), '\n');
+      fail("<robot>", "text after the <robot> element (line " + std::to_string(line) +
+                          "): a URDF has exactly one top-level <robot>");
+    }
   }
   struct RawJoint {
     std::string name, parent, child;
@@ -452,6 +482,14 @@ void Loader::apply_options() {
         fail(joint_element(edge.name),
              "mimic of locked " + joint_element(lead.name) + " gives a non-finite position");
       }
+      // The follower is held where its mimic puts it, so that position must be one it can take.
+      const JointDescription::Limits limits = limits_of(edge);
+      if (value < limits.lower || value > limits.upper) {
+        fail(joint_element(edge.name), "mimic of locked " + joint_element(lead.name) +
+                                           " puts it at " + number(value) +
+                                           ", outside its limits [" + number(limits.lower) + ", " +
+                                           number(limits.upper) + "]");
+      }
       edge.locked = true;
       edge.locked_value = value;
       changed = true;
@@ -568,12 +606,18 @@ Eigen::Vector3d Loader::axis_of(const Edge& edge) const {
   const ::urdf::Vector3& a = edge.joint->axis;
   const Eigen::Vector3d axis(a.x, a.y, a.z);
   if (!axis.allFinite()) fail(joint_element(edge.name), "<axis> is not finite");
-  const double length = axis.norm();
+  // stableNorm scales before squaring: norm() overflowed for "1e308 1e308 0", and the axis
+  // became (0, 0, 0) without a word.
+  const double length = axis.stableNorm();
   if (!(length > 1e-12)) {
     fail(joint_element(edge.name), "<axis> is the zero vector: the joint has no direction");
   }
-  if (!std::isfinite(1.0 / length)) fail(joint_element(edge.name), "<axis> is too short");
-  return axis / length;
+  if (!std::isfinite(length)) fail(joint_element(edge.name), "<axis> is too long");
+  const Eigen::Vector3d unit = axis / length;
+  if (!(std::abs(unit.norm() - 1.0) <= 1e-12)) {
+    fail(joint_element(edge.name), "<axis> cannot be normalised");
+  }
+  return unit;
 }
 
 Eigen::Isometry3d Loader::locked_motion(const Edge& edge) const {
@@ -854,6 +898,10 @@ std::string read_file(const std::filesystem::path& file) {
     throw LoadError(source, "file", "does not exist");
   }
   if (std::filesystem::is_directory(status)) throw LoadError(source, "file", "is a directory");
+  // Opening a FIFO blocks until a writer appears, and a device may never end: only regular files.
+  if (!std::filesystem::is_regular_file(status)) {
+    throw LoadError(source, "file", "is not a regular file (a FIFO, socket or device)");
+  }
   std::ifstream in(file, std::ios::binary);
   if (!in) throw LoadError(source, "file", "cannot be opened for reading");
   std::string text;

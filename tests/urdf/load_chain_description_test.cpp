@@ -3,6 +3,9 @@
 #include <console_bridge/console.h>
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <cmath>
 #include <fstream>
 #include <numbers>
@@ -673,6 +676,105 @@ TEST(LoadChainDescription, ConcurrentLoadsAreSafe) {
   for (int t = 0; t < 4; ++t) {
     EXPECT_EQ(good[t], 10);
     EXPECT_EQ(bad[t], 10);
+  }
+}
+
+// ---- issue 17: corners that were accepted without a word
+// ------------------------------------------
+
+/// A three-joint chain a → b → c → d whose first joint's axis is `axis`; joint `follower` mimics
+/// `leader` with the given multiplier.
+std::string corner_urdf(const std::string& axis, double multiplier, const std::string& tail = "") {
+  return "<robot name='r'>\n"
+         "  <link name='a'/><link name='b'/><link name='c'/><link name='d'/>\n"
+         "  <joint name='leader' type='revolute'><parent link='a'/><child link='b'/>\n"
+         "    <axis xyz='" +
+         axis +
+         "'/><limit lower='-1' upper='1' velocity='1' effort='1'/></joint>\n"
+         "  <joint name='follower' type='revolute'><parent link='b'/><child link='c'/>\n"
+         "    <axis xyz='0 0 1'/><limit lower='-1' upper='1' velocity='1' effort='1'/>\n"
+         "    <mimic joint='leader' multiplier='" +
+         std::to_string(multiplier) +
+         "' offset='0'/></joint>\n"
+         "  <joint name='free' type='revolute'><parent link='c'/><child link='d'/>\n"
+         "    <axis xyz='0 1 0'/><limit lower='-1' upper='1' velocity='1' effort='1'/></joint>\n"
+         "</robot>\n" +
+         tail;
+}
+
+void expect_load_error(const std::string& xml,
+                       const LoadOptions& options,
+                       const std::string& element,
+                       const std::string& detail) {
+  try {
+    (void)load_chain_description_from_string(xml, options);
+    ADD_FAILURE() << "loaded without error:\n" << xml;
+  } catch (const LoadError& error) {
+    EXPECT_NE(error.element().find(element), std::string::npos) << error.what();
+    EXPECT_NE(error.detail().find(detail), std::string::npos) << error.what();
+  }
+}
+
+TEST(LoadChainDescriptionCorners, AHugeOrTinyAxisIsNormalisedNotZeroed) {
+  // Regression (issue 17): "1e308 1e308 0" became (0, 0, 0): its length overflowed. The leader is
+  // locked (its rotation about the axis is folded into the next origin) and so is its follower;
+  // the tip pose then shows which axis was used.
+  LoadOptions options;
+  options.lock_joints = {{"leader", 0.25}};
+  const ChainDescription plain =
+      load_chain_description_from_string(corner_urdf("1 1 0", 1.0), options);
+  Eigen::VectorXd q(1);
+  q << 0.3;
+  for (const char* axis : {"1e308 1e308 0", "1e-300 1e-300 0"}) {
+    const ChainDescription scaled =
+        load_chain_description_from_string(corner_urdf(axis, 1.0), options);
+    EXPECT_TRUE(poses_near(scaled.tip_pose(q), plain.tip_pose(q), 1e-15)) << axis;
+  }
+}
+
+TEST(LoadChainDescriptionCorners, AMimicFollowerLockedOutsideItsLimitsIsAnError) {
+  // Regression (issue 17): leader locked at 0.8 with multiplier 2 held the follower at 1.6,
+  // outside its limits [-1, 1].
+  LoadOptions options;
+  options.lock_joints = {{"leader", 0.8}};
+  expect_load_error(corner_urdf("0 0 1", 2.0), options, "joint 'follower'", "outside its limits");
+  options.lock_joints = {{"leader", 0.4}};
+  EXPECT_NO_THROW((void)load_chain_description_from_string(corner_urdf("0 0 1", 2.0), options));
+}
+
+TEST(LoadChainDescriptionCorners, OnlyOneTopLevelRobotAndNothingAfterIt) {
+  // Regression (issue 17): a second <robot> element or trailing garbage was ignored.
+  LoadOptions options;
+  options.lock_joints = {{"leader", 0.2}};
+  EXPECT_NO_THROW((void)load_chain_description_from_string(
+      "<?xml version='1.0'?>\n<!-- a comment -->\n" + corner_urdf("0 0 1", 1.0, "<!-- after -->\n"),
+      options));
+  expect_load_error(corner_urdf("0 0 1", 1.0, "<robot name='second'/>\n"), options, "<robot>",
+                    "a second top-level element <robot> (line 11)");
+  expect_load_error("<other/>\n" + corner_urdf("0 0 1", 1.0), options, "<robot>",
+                    "a second top-level element <other>");
+  expect_load_error(corner_urdf("0 0 1", 1.0, "trailing garbage\n"), options, "<robot>",
+                    "text after the <robot> element (line 11)");
+}
+
+TEST(LoadChainDescriptionCorners, AFifoIsRefusedInsteadOfBlocking) {
+  // Regression (issue 17): opening a FIFO blocked forever waiting for a writer.
+  const std::string fifo = ::testing::TempDir() + "conga_urdf_fifo_" + std::to_string(::getpid());
+  ::unlink(fifo.c_str());
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  try {
+    (void)load_chain_description(fifo);
+    ADD_FAILURE() << "no exception";
+  } catch (const LoadError& error) {
+    EXPECT_EQ(error.element(), "file");
+    EXPECT_NE(error.detail().find("not a regular file"), std::string::npos) << error.what();
+  }
+  ::unlink(fifo.c_str());
+  try {
+    (void)load_chain_description("/dev/zero");
+    ADD_FAILURE() << "no exception";
+  } catch (const LoadError& error) {
+    EXPECT_NE(error.detail().find("not a regular file"), std::string::npos) << error.what();
   }
 }
 
