@@ -128,7 +128,8 @@ TEST(Image, APngWriteRefusesADeviceNode) {
   EXPECT_TRUE(S_ISCHR(status.st_mode));
 }
 
-/// A PNG of one IHDR chunk claiming width × height pixels (and nothing else: no pixel data).
+/// A PNG whose IHDR claims width × height pixels, followed by a token IDAT (a few bytes, far too
+/// few for that size) and IEND: libpng reads the header up to the IDAT before any pixel.
 void write_png_header(const std::filesystem::path& path,
                       std::uint32_t width,
                       std::uint32_t height) {
@@ -144,14 +145,19 @@ void write_png_header(const std::filesystem::path& path,
     for (int shift = 24; shift >= 0; shift -= 8)
       out.push_back(static_cast<std::uint8_t>(v >> shift));
   };
-  std::vector<std::uint8_t> chunk = {'I', 'H', 'D', 'R'};
-  big_endian(chunk, width);
-  big_endian(chunk, height);
-  for (const std::uint8_t b : {8, 6, 0, 0, 0}) chunk.push_back(b);  // 8-bit RGBA, no interlace
   std::vector<std::uint8_t> file = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
-  big_endian(file, 13);
-  file.insert(file.end(), chunk.begin(), chunk.end());
-  big_endian(file, crc32(chunk));
+  const auto chunk = [&](std::vector<std::uint8_t> type_and_data) {
+    big_endian(file, static_cast<std::uint32_t>(type_and_data.size() - 4));
+    file.insert(file.end(), type_and_data.begin(), type_and_data.end());
+    big_endian(file, crc32(type_and_data));
+  };
+  std::vector<std::uint8_t> header = {'I', 'H', 'D', 'R'};
+  big_endian(header, width);
+  big_endian(header, height);
+  for (const std::uint8_t b : {8, 6, 0, 0, 0}) header.push_back(b);  // 8-bit RGBA, no interlace
+  chunk(header);
+  chunk({'I', 'D', 'A', 'T', 0x78, 0x9c, 0x03, 0x00});
+  chunk({'I', 'E', 'N', 'D'});
   std::ofstream(path, std::ios::binary)
       .write(reinterpret_cast<const char*>(file.data()), static_cast<std::streamsize>(file.size()));
 }
