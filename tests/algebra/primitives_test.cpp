@@ -9,8 +9,12 @@ namespace conga {
 namespace {
 
 using Vec3 = Eigen::Vector3d;
-Vec3 v3(const std::array<double, 3>& a) { return {a[0], a[1], a[2]}; }
-std::array<double, 3> arr(const Vec3& v) { return {v[0], v[1], v[2]}; }
+Vec3 v3(const std::array<double, 3>& a) {
+  return {a[0], a[1], a[2]};
+}
+std::array<double, 3> arr(const Vec3& v) {
+  return {v[0], v[1], v[2]};
+}
 
 TEST(Point, NullAndDistance) {
   std::mt19937 rng(1);
@@ -73,9 +77,29 @@ TEST(Plane, NormalAndDistance) {
   EXPECT_NEAR(eq.normal[2], 0.8, 1e-15);
   EXPECT_NEAR(eq.distance, 0.4, 1e-15);
   // Three points on z = 3.
-  const auto eq2 = plane_equation(plane(point(0.0, 0.0, 3.0), point(1.0, 0.0, 3.0), point(0.0, 1.0, 3.0)));
+  const auto eq2 =
+      plane_equation(plane(point(0.0, 0.0, 3.0), point(1.0, 0.0, 3.0), point(0.0, 1.0, 3.0)));
   EXPECT_NEAR(std::abs(eq2.normal[2]), 1.0, 1e-15);
   EXPECT_NEAR(eq2.distance * eq2.normal[2], 3.0, 1e-14);
+}
+
+TEST(Primitives, DirectionsOfAnyFiniteLengthAreNormalised) {
+  // Issue 17 (the class of normalized/rotor): a plane normal, circle normal or line direction of
+  // length 1e200 overflowed when squared (1e-200: underflowed to 0).
+  for (const double s : {1e-200, 1e200}) {
+    const auto eq = plane_equation(plane(std::array{0.0, 3.0 * s, 4.0 * s}, 2.0 * s));
+    EXPECT_NEAR(eq.normal[1], 0.6, 1e-15) << s;
+    EXPECT_NEAR(eq.normal[2], 0.8, 1e-15) << s;
+    EXPECT_NEAR(eq.distance, 0.4, 1e-15) << s;
+    const Circle<double> C =
+        circle(std::array{0.1, 0.2, 0.3}, std::array{0.0, 3.0 * s, 4.0 * s}, 0.5);
+    EXPECT_NEAR(circle_radius(C), 0.5, 1e-12) << s;
+    EXPECT_LT((v3(circle_normal(C)) - Vec3(0.0, 0.6, 0.8)).norm(), 1e-12) << s;
+  }
+  const Line<double> L = line(std::array{0.0, 0.0, 0.0}, std::array{0.0, 3e-160, 4e-160});
+  const auto d = direction(L);
+  EXPECT_NEAR(d[1], 0.6, 1e-15);
+  EXPECT_NEAR(d[2], 0.8, 1e-15);
 }
 
 TEST(Sphere, CenterAndRadius) {
@@ -83,8 +107,8 @@ TEST(Sphere, CenterAndRadius) {
   EXPECT_NEAR(s.center[0], 1.0, 1e-14);
   EXPECT_NEAR(s.center[1], -2.0, 1e-14);
   EXPECT_NEAR(s.radius, 0.7, 1e-14);
-  const auto s4 = sphere_parameters(
-      sphere(point(3.0, 2.0, 3.0), point(1.0, 4.0, 3.0), point(-1.0, 2.0, 3.0), point(1.0, 2.0, 5.0)));
+  const auto s4 = sphere_parameters(sphere(point(3.0, 2.0, 3.0), point(1.0, 4.0, 3.0),
+                                           point(-1.0, 2.0, 3.0), point(1.0, 2.0, 5.0)));
   EXPECT_NEAR(s4.center[1], 2.0, 1e-13);
   EXPECT_NEAR(s4.radius, 2.0, 1e-13);
 }
@@ -114,7 +138,8 @@ void expect_proportional_equal(const A& moved, const B& expected, double tol) {
   // Outer-product primitives built from points are equal, not just proportional, when built from
   // normalised points; compare coefficient by coefficient.
   static_assert(A::mask == B::mask);
-  for (int i = 0; i < A::size; ++i) EXPECT_NEAR(moved[i], expected[i], tol * (1 + std::abs(expected[i])));
+  for (int i = 0; i < A::size; ++i)
+    EXPECT_NEAR(moved[i], expected[i], tol * (1 + std::abs(expected[i])));
 }
 
 TEST_F(MotorAction, Points) {

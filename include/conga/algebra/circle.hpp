@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 
+#include "conga/algebra/detail/scaled_norm.hpp"
 #include "conga/algebra/plane.hpp"
 #include "conga/algebra/point.hpp"
 
@@ -19,18 +20,19 @@ template <class T>
 /// The circle of given centre, unit normal and radius. Oriented so that circle_normal() returns
 /// `normal`.
 template <class T>
-[[nodiscard]] Circle<T> circle(const std::array<T, 3>& center, const std::array<T, 3>& normal,
+[[nodiscard]] Circle<T> circle(const std::array<T, 3>& center,
+                               const std::array<T, 3>& normal,
                                const T& radius) {
   using std::abs;
   using std::sqrt;
   // Two unit vectors u, v spanning the plane with (u, v, n) right-handed.
-  const T len = sqrt(normal[0] * normal[0] + normal[1] * normal[1] + normal[2] * normal[2]);
+  const T len = detail::length3(normal[0], normal[1], normal[2]);
   const std::array<T, 3> n{normal[0] / len, normal[1] / len, normal[2] / len};
   std::array<T, 3> helper{T(1), T(0), T(0)};
   if (abs(n[0]) > T(0.9)) helper = {T(0), T(1), T(0)};
   std::array<T, 3> u{helper[1] * n[2] - helper[2] * n[1], helper[2] * n[0] - helper[0] * n[2],
                      helper[0] * n[1] - helper[1] * n[0]};
-  const T ul = sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
+  const T ul = detail::length3(u[0], u[1], u[2]);
   for (auto& x : u) x /= ul;
   const std::array<T, 3> v{n[1] * u[2] - n[2] * u[1], n[2] * u[0] - n[0] * u[2],
                            n[0] * u[1] - n[1] * u[0]};

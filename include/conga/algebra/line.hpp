@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 
+#include "conga/algebra/detail/scaled_norm.hpp"
 #include "conga/algebra/point.hpp"
 #include "conga/algebra/products.hpp"
 
@@ -25,7 +26,7 @@ template <class T>
   using std::sqrt;
   const T d0 = L.template get<blade::e01inf>(), d1 = L.template get<blade::e02inf>(),
           d2 = L.template get<blade::e03inf>();
-  const T n = sqrt(d0 * d0 + d1 * d1 + d2 * d2);
+  const T n = detail::length3(d0, d1, d2);
   return {d0 / n, d1 / n, d2 / n};
 }
 

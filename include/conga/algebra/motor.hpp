@@ -71,9 +71,9 @@ template <class T>
 [[nodiscard]] Motor<T> normalized(const Motor<T>& M) {
   using std::sqrt;
   const T a2 = M[0] * M[0] + M[1] * M[1] + M[2] * M[2] + M[3] * M[3];
-  // Within [1e-150, 1e150] the squares lose nothing (and results stay bit for bit what they
-  // were); outside, divide by the largest rotor coefficient first.
-  if (a2 >= T(1e-150) && a2 <= T(1e150)) return detail::normalize_motor(M.c, a2);
+  // Inside the safe range the squares lose nothing (and results stay bit for bit what they
+  // were); outside, divide by the largest rotor coefficient first (detail::kSquaresLow).
+  if (detail::squares_in_range(a2)) return detail::normalize_motor(M.c, a2);
   const T scale = detail::max_abs(M.c.data(), 4);
   if (scale == T(0)) return identity_motor<T>();
   std::array<T, 8> m;

@@ -3,6 +3,7 @@
 #include <array>
 #include <cmath>
 
+#include "conga/algebra/detail/scaled_norm.hpp"
 #include "conga/algebra/operations.hpp"
 #include "conga/algebra/point.hpp"
 
@@ -24,7 +25,7 @@ template <class T>
 template <class T>
 [[nodiscard]] Plane<T> plane(const std::array<T, 3>& n, const T& d) {
   using std::sqrt;
-  const T len = sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+  const T len = detail::length3(n[0], n[1], n[2]);
   const DualPlane<T> pi = dual_plane(std::array<T, 3>{n[0] / len, n[1] / len, n[2] / len}, d / len);
   return project<masks::plane>(undual(pi));
 }
@@ -40,7 +41,7 @@ template <class T>
   using std::sqrt;
   const DualPlane<T> pi = project<masks::dual_plane>(dual(P));
   const T n0 = pi[0], n1 = pi[1], n2 = pi[2];
-  const T len = sqrt(n0 * n0 + n1 * n1 + n2 * n2);
+  const T len = detail::length3(n0, n1, n2);
   return {{n0 / len, n1 / len, n2 / len}, pi[3] / len};
 }
 

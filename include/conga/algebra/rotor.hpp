@@ -17,9 +17,9 @@ template <class T>
   using std::sin;
   using std::sqrt;
   const T length2 = nx * nx + ny * ny + nz * nz;
-  // Within [1e-150, 1e150] the squares lose nothing (and results stay bit for bit what they
-  // were); outside, the length is taken after scaling (detail::scaled_norm).
-  if (length2 >= T(1e-150) && length2 <= T(1e150)) {
+  // Inside the safe range the squares lose nothing (and results stay bit for bit what they
+  // were); outside, the length is taken after scaling (detail::kSquaresLow, scaled_norm).
+  if (detail::squares_in_range(length2)) {
     const T s = sin(T(0.5) * angle) / sqrt(length2);
     return Rotor<T>{{cos(T(0.5) * angle), -s * nx, -s * ny, -s * nz}};
   }

@@ -202,8 +202,8 @@ template <class T>
 }
 
 /// What the logarithms work on: the motor, divided by its rotor part's largest coefficient when
-/// the squared norm r2 of that part would lose digits (outside [1e-150, 1e150]); both logs are
-/// invariant under M → λM, so only their Jacobians change, by 1/scale.
+/// the squared norm r2 of that part would lose digits (outside kSquaresLow…kSquaresHigh); both logs
+/// are invariant under M → λM, so only their Jacobians change, by 1/scale.
 template <class T>
 struct LogInput {
   std::array<T, 8> m;
@@ -219,7 +219,7 @@ template <class T>
                                                    const char* what) {
   const T r2 =
       motor[0] * motor[0] + motor[1] * motor[1] + motor[2] * motor[2] + motor[3] * motor[3];
-  if (r2 >= T(1e-150) && r2 <= T(1e150)) return {motor, r2, T(1), false};
+  if (squares_in_range(r2)) return {motor, r2, T(1), false};
   const T scale = max_abs(motor.data(), 4);
   if (scale == T(0)) {
     throw std::domain_error(std::string(what) +
@@ -234,10 +234,11 @@ template <class T>
 
 // ---- screw chart -----------------------------------------------------------------------------
 
-/// Above this |β|², θ² and the products of c2, c3 with β (c2 ~ 1/θ², p β ~ θ²) would overflow
-/// before they cancel (|β| = 1e300 gave a non-finite motor): the exponentials then use the unit
-/// axis u = β/θ, with θ taken by detail::scaled_norm.
-inline constexpr double kLargeTheta2 = 1e200;
+/// Above this |β|² (float: 1e30), θ² and the products of c2, c3 with β (c2 ~ 1/θ², p β ~ θ²) would
+/// overflow before they cancel (|β| = 1e300 gave a non-finite motor): the exponentials then use the
+/// unit axis u = β/θ, with θ taken by detail::scaled_norm.
+template <class T>
+inline constexpr double kLargeTheta2 = std::is_same_v<T, float> ? 1e30 : 1e200;
 
 /// exp_screw for |β|² > kLargeTheta2 (or NaN): the same formulas with β = θu, c2 θ² = C − S and
 /// c3 θ³ = 3(S − C)/θ − sin θ (S = sin θ/θ, C = cos θ), every term of the size of the result.
@@ -292,7 +293,7 @@ template <class T>
   const T beta[3] = {b[0], b[1], b[2]};
   const T t[3] = {b[3], b[4], b[5]};
   const T theta2 = beta[0] * beta[0] + beta[1] * beta[1] + beta[2] * beta[2];
-  if (!(theta2 <= T(kLargeTheta2))) return exp_screw_large(b, J_m_b);
+  if (!(theta2 <= T(kLargeTheta2<T>))) return exp_screw_large(b, J_m_b);
   const T p = beta[0] * t[0] + beta[1] * t[1] + beta[2] * t[2];  // ⟨β, t⟩ = −⟨β, β′⟩
   const RotorExpTerms<T> k = rotor_exp_terms(theta2, J_m_b != nullptr);
 
@@ -393,7 +394,7 @@ template <class T>
   const T theta2 = beta[0] * beta[0] + beta[1] * beta[1] + beta[2] * beta[2];
   // Above kLargeTheta2 (or NaN) the rotor's terms are formed from the unit axis u = β/θ; in
   // that case c2 β_i β_j is written (C − S) u_i u_j and sinc θ β = sin θ u.
-  const bool large = !(theta2 <= T(kLargeTheta2));
+  const bool large = !(theta2 <= T(kLargeTheta2<T>));
   RotorExpTerms<T> k{T(0), T(0), T(0), T(0)};
   T u[3] = {T(0), T(0), T(0)};
   T rho[3];
