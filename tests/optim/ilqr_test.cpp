@@ -2,6 +2,8 @@
 // finite differences, the line search's model, the augmented Lagrangian, MPC use, bad input.
 #include <gtest/gtest.h>
 
+#include <stdexcept>
+
 #include <Eigen/Core>
 #include <Eigen/LU>
 #include <cmath>
@@ -477,6 +479,21 @@ TEST(Ilqr, ImpossibleConstraintEndsInfeasibleNotConverged) {
   const IlqrSummary s = solver.solve(model, State(0.1, 0.1, 0, 0));
   EXPECT_NE(s.status, IlqrStatus::converged) << s.brief_report();
   EXPECT_GT(s.constraint_violation, 0.5);
+}
+
+TEST(Ilqr, NodeIndicesAreChecked) {
+  // Issue 17 (every index a user passes is checked): control_law(model, k, …) and
+  // equality_multipliers(k) read past the per-node storage for a k outside the horizon.
+  const Model model = nonlinear_model(10);
+  State x = State(0.2, 0.9, -0.5, 0.3);
+  Solver solver;
+  IlqrSummary s;
+  solver.solve(model, x, s);
+  Control u;
+  EXPECT_NO_THROW(solver.control_law(model, 9, x, u));
+  EXPECT_THROW(solver.control_law(model, 10, x, u), std::out_of_range);
+  EXPECT_THROW(solver.control_law(model, -1, x, u), std::out_of_range);
+  EXPECT_THROW((void)solver.equality_multipliers(1000), std::out_of_range);
 }
 
 TEST(Ilqr, MpcWarmStartNeedsFewIterationsAndKeepsGains) {

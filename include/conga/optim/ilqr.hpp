@@ -26,6 +26,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -210,19 +212,29 @@ class IlqrSolver {
   /// The feed-forward steps kₖ of the last backward pass (zero-length steps at convergence).
   [[nodiscard]] const std::vector<Control>& feedforward() const noexcept { return k_; }
   /// The control law of node k at state x: ūₖ + Kₖ(x − x̄ₖ), clamped to the model's limits.
+  /// Throws std::out_of_range unless 0 ≤ k < controls().size().
   template <class Out>
   void control_law(const Model& model, int k, const State& x, Out& u) const {
+    check_node(k, u_.size(), "control_law");
     u = u_[static_cast<std::size_t>(k)];
     u.noalias() += K_[static_cast<std::size_t>(k)] * (x - x_[static_cast<std::size_t>(k)]);
     if (model.has_control_limits())
       u = u.cwiseMax(model.control_lower()).cwiseMin(model.control_upper());
   }
-  /// Equality-constraint multipliers of node k (stacked rows of all constraint terms).
+  /// Equality-constraint multipliers of node k (stacked rows of all constraint terms). Throws
+  /// std::out_of_range for a k outside the last solve's nodes.
   [[nodiscard]] const Eigen::VectorXd& equality_multipliers(int k) const {
+    check_node(k, equality_multipliers_.size(), "equality_multipliers");
     return equality_multipliers_[static_cast<std::size_t>(k)];
   }
 
  private:
+  static void check_node(int k, std::size_t count, const char* where) {
+    if (k < 0 || static_cast<std::size_t>(k) >= count)
+      throw std::out_of_range("conga::optim::IlqrSolver::" + std::string(where) + ": node " +
+                              std::to_string(k) + " of " + std::to_string(count));
+  }
+
   [[nodiscard]] bool fits(const Model& model) const {
     int rows_q = 0, rows_x = 0, rows_c = 0;
     for (const auto& t : model.configuration_terms()) rows_q += t.rows;
