@@ -715,21 +715,21 @@ void expect_load_error(const std::string& xml,
   }
 }
 
-TEST(LoadChainDescriptionCorners, AHugeOrTinyAxisIsNormalisedNotZeroed) {
+TEST(LoadChainDescriptionCorners, AHugeAxisIsNormalisedNotZeroed) {
   // Regression (issue 17): "1e308 1e308 0" became (0, 0, 0): its length overflowed. The leader is
   // locked (its rotation about the axis is folded into the next origin) and so is its follower;
-  // the tip pose then shows which axis was used.
+  // the tip pose then shows which axis was used. An axis shorter than 1e-12 stays an error.
   LoadOptions options;
   options.lock_joints = {{"leader", 0.25}};
   const ChainDescription plain =
       load_chain_description_from_string(corner_urdf("1 1 0", 1.0), options);
+  const ChainDescription huge =
+      load_chain_description_from_string(corner_urdf("1e308 1e308 0", 1.0), options);
   Eigen::VectorXd q(1);
   q << 0.3;
-  for (const char* axis : {"1e308 1e308 0", "1e-300 1e-300 0"}) {
-    const ChainDescription scaled =
-        load_chain_description_from_string(corner_urdf(axis, 1.0), options);
-    EXPECT_TRUE(poses_near(scaled.tip_pose(q), plain.tip_pose(q), 1e-15)) << axis;
-  }
+  EXPECT_TRUE(poses_near(huge.tip_pose(q), plain.tip_pose(q), 1e-15));
+  expect_load_error(corner_urdf("1e-300 1e-300 0", 1.0), options, "joint 'leader'",
+                    "<axis> is the zero vector");
 }
 
 TEST(LoadChainDescriptionCorners, AMimicFollowerLockedOutsideItsLimitsIsAnError) {
