@@ -10,11 +10,5 @@ if(Ceres_FOUND)
   conga_add_test(cdts_scalar_types_test SOURCES scalar_types_test.cpp LIBS Ceres::ceres)
 endif()
 
-find_package(Threads REQUIRED)
-# Concurrency tests, labelled `concurrency` (the ThreadSanitizer stage runs `ctest -L concurrency`):
-# conga_add_test's settings with the label.
-add_executable(cdts_residual_test residual_test.cpp)
-target_link_libraries(cdts_residual_test PRIVATE conga::conga GTest::gtest_main Threads::Threads)
-target_include_directories(cdts_residual_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)
-conga_target_warnings(cdts_residual_test)
-gtest_discover_tests(cdts_residual_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS concurrency)
+# The concurrency test (label `concurrency`: CI's ThreadSanitizer stage runs ctest -L concurrency).
+conga_add_test(cdts_residual_test SOURCES residual_test.cpp LABELS concurrency)
