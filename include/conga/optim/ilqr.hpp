@@ -230,9 +230,19 @@ class IlqrSolver {
 
  private:
   static void check_node(int k, std::size_t count, const char* where) {
-    if (k < 0 || static_cast<std::size_t>(k) >= count)
-      throw std::out_of_range("conga::optim::IlqrSolver::" + std::string(where) + ": node " +
-                              std::to_string(k) + " of " + std::to_string(count));
+    if (k < 0 || static_cast<std::size_t>(k) >= count) node_out_of_range(k, count, where);
+  }
+  // Out of line and built by appending: g++ 12's -Warray-bounds misfires on an inlined
+  // "literal" + std::string chain here.
+  [[noreturn, gnu::noinline, gnu::cold]] static void node_out_of_range(int k, std::size_t count,
+                                                                       const char* where) {
+    std::string message = "conga::optim::IlqrSolver::";
+    message += where;
+    message += ": node ";
+    message += std::to_string(k);
+    message += " of ";
+    message += std::to_string(count);
+    throw std::out_of_range(message);
   }
 
   [[nodiscard]] bool fits(const Model& model) const {
