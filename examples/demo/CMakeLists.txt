@@ -5,3 +5,4 @@
 include(${PROJECT_SOURCE_DIR}/examples/common/experiments.cmake)
 add_executable(conga_demo demo.cpp)
 conga_example_experiment_setup(conga_demo)
+target_link_libraries(conga_demo PRIVATE conga_example_experiments)

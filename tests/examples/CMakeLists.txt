@@ -29,6 +29,7 @@ foreach(test reach_point reach_circle align_axes reach_plane demo balance_plate)
   string(TOUPPER ${test} upper)
   conga_add_test(examples_${test}_test SOURCES ${test}_test.cpp LIBS nlohmann_json::nlohmann_json)
   conga_example_experiment_setup(examples_${test}_test)
+  target_link_libraries(examples_${test}_test PRIVATE conga_example_experiments)
   target_compile_definitions(examples_${test}_test PRIVATE
       CONGA_${upper}_PROGRAM="$<TARGET_FILE:${program}>"
       CONGA_TEST_HAVE_CERES=${have_ceres}
