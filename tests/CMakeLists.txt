@@ -20,14 +20,17 @@ if(CONGA_TEST_PCH)
       <optional> <random> <sstream> <stdexcept> <string> <string_view> <vector>)
 endif()
 
-# conga_add_test(<name> SOURCES <files...> [LIBS <targets...>] [LABELS <labels...>])
-# One executable per header under test, so a 2-core machine builds them in parallel. LABELS go to
+# conga_add_test(<name> SOURCES <files...> [LIBS <targets...>] [LABELS <labels...>] [NO_PCH])
+# One executable per header under test, so a 2-core machine builds them in parallel. NO_PCH: for
+# a test that configures Eigen before including it (the allocation tests define
+# EIGEN_RUNTIME_NO_MALLOC, tests/common/allocation_counter.hpp), which a precompiled Eigen
+# would precede. LABELS go to
 # every test of the executable; the label `concurrency` also adds the executable to the target
 # conga_concurrency_tests, which CI's ThreadSanitizer stage builds and runs (ctest -L concurrency).
 find_package(Threads REQUIRED)
 add_custom_target(conga_concurrency_tests)
 function(conga_add_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "NO_PCH" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   # conga::precompiled: the common instantiations come from the library (CONGA_PRECOMPILED), as in
   # a user's program that links it; tests/umbrella and tests/install check the header-only path.
@@ -37,7 +40,7 @@ function(conga_add_test name)
       CONGA_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
       CONGA_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/robots")
   conga_target_warnings(${name})
-  if(CONGA_TEST_PCH)
+  if(CONGA_TEST_PCH AND NOT ARG_NO_PCH)
     target_precompile_headers(${name} REUSE_FROM conga_test_pch)
   endif()
   if(ARG_LABELS)
@@ -53,7 +56,8 @@ endfunction()
 
 # CONGA_TEST_MODULES narrows the suite while one module is being worked on (default: all).
 set(CONGA_TEST_MODULES "all" CACHE STRING "Test folders to build (semicolon list, or all)")
-foreach(module algebra kinematics robots urdf dynamics cdts optim sim render examples quickstart umbrella)
+foreach(module algebra kinematics robots urdf dynamics cdts optim sim render testing examples quickstart
+               umbrella)
   if(NOT CONGA_TEST_MODULES STREQUAL "all" AND NOT module IN_LIST CONGA_TEST_MODULES)
     continue()
   endif()

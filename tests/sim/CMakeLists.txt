@@ -3,8 +3,9 @@
 foreach(name plant rigid_plate_plant atomic_file json_writer log plate_balance_run)
   conga_add_test(sim_${name}_test SOURCES ${name}_test.cpp LIBS conga::sim)
 endforeach()
-conga_add_test(sim_plant_allocation_test SOURCES plant_allocation_test.cpp LIBS conga::sim)
-conga_add_test(sim_plate_balance_allocation_test SOURCES plate_balance_allocation_test.cpp LIBS conga::sim)
+conga_add_test(sim_plant_allocation_test SOURCES plant_allocation_test.cpp LIBS conga::sim NO_PCH)
+conga_add_test(sim_plate_balance_allocation_test SOURCES plate_balance_allocation_test.cpp
+               LIBS conga::sim NO_PCH)
 
 # Tests labelled `long`, which the test presets skip (ctest -L long runs them): conga_add_test's
 # settings with the label and a longer timeout.
@@ -21,9 +22,11 @@ conga_add_long_test(sim_plate_balance_soak_test plate_balance_soak_test.cpp 3600
 
 # MuJoCo as a second plant (component conga::mujoco): built only when the component is.
 if(TARGET conga::mujoco)
-  foreach(name mujoco_mjcf mujoco_model mujoco_plant mujoco_plant_allocation)
+  foreach(name mujoco_mjcf mujoco_model mujoco_plant)
     conga_add_test(sim_${name}_test SOURCES ${name}_test.cpp LIBS conga::mujoco)
   endforeach()
+  conga_add_test(sim_mujoco_plant_allocation_test SOURCES mujoco_plant_allocation_test.cpp
+                 LIBS conga::mujoco NO_PCH)
 endif()
 if(TARGET conga::mujoco)
   # Experiment D on MuJoCo and on our plant (the controller's translation unit, ~35 s to build).

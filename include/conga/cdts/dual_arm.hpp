@@ -182,152 +182,54 @@ class DualArmWorkspace {
   // ---- the two arms (FK, eq. 4–5) ---------------------------------------------------------
   /// End-effector motor (world frame) and, after any Jacobian request, its 8 × N_k Jacobian.
   /// `arm1()`/`arm2()` always include the Jacobian.
-  const Motor<T>& motor1() { return arm_value<1>().motor; }
-  const Motor<T>& motor2() { return arm_value<2>().motor; }
-  const ArmKinematics<T, N1>& arm1() { return arm_with_jacobian<1>(); }
-  const ArmKinematics<T, N2>& arm2() { return arm_with_jacobian<2>(); }
+  const Motor<T>& motor1();
+  const Motor<T>& motor2();
+  const ArmKinematics<T, N1>& arm1();
+  const ArmKinematics<T, N2>& arm2();
 
   // ---- relative motor (eq. 6–7) -----------------------------------------------------------
-  const Motor<T>& relative_motor() {
-    if (!has(cached_relative_value)) {
-      M_r_ = cdts::relative_motor(motor1(), motor2());
-      mark(cached_relative_value);
-    }
-    return M_r_;
-  }
-  const MotorJacobianType& relative_motor_jacobian() {
-    if (!has(cached_relative_jacobian)) {
-      const auto& a1 = arm1();
-      const auto& a2 = arm2();
-      M_r_ = cdts::relative_motor(a1, a2, &J_mr_q_);
-      mark(cached_relative_value | cached_relative_jacobian);
-    }
-    return J_mr_q_;
-  }
+  const Motor<T>& relative_motor();
+  const MotorJacobianType& relative_motor_jacobian();
 
   // ---- absolute motor (eq. 8–10) and translator (eq. 25) -----------------------------------
-  const Motor<T>& absolute_motor(Chart chart = Chart::decoupled) {
-    const int c = index(chart);
-    if (!has(cached_absolute_value[c])) {
-      M_a_[c] = motor2() * half_motor(relative_motor(), chart);
-      mark(cached_absolute_value[c]);
-    }
-    return M_a_[c];
-  }
-  const MotorJacobianType& absolute_motor_jacobian(Chart chart = Chart::decoupled) {
-    const int c = index(chart);
-    if (!has(cached_absolute_jacobian[c])) {
-      const auto& J_mr = relative_motor_jacobian();
-      M_a_[c] = cdts::absolute_motor(M_r_, J_mr, arm2(), chart, &J_ma_q_[c]);
-      mark(cached_absolute_value[c] | cached_absolute_jacobian[c]);
-    }
-    return J_ma_q_[c];
-  }
+  const Motor<T>& absolute_motor(Chart chart = Chart::decoupled);
+  const MotorJacobianType& absolute_motor_jacobian(Chart chart = Chart::decoupled);
   /// T_a: the translation part of M_a (for Chart::decoupled, to the end effectors' midpoint).
-  const Translator<T>& absolute_translator(Chart chart = Chart::decoupled) {
-    const int c = index(chart);
-    if (!has(cached_translator_value[c])) {
-      T_a_[c] = translator_part(absolute_motor(chart));
-      mark(cached_translator_value[c]);
-    }
-    return T_a_[c];
-  }
+  const Translator<T>& absolute_translator(Chart chart = Chart::decoupled);
   /// ∂T_a/∂q, 4 × N rows {1, e1∞, e2∞, e3∞} (first row zero).
-  const TranslatorJacobianType& absolute_translator_jacobian(Chart chart = Chart::decoupled) {
-    const int c = index(chart);
-    if (!has(cached_translator_jacobian[c])) {
-      const auto& J_ma = absolute_motor_jacobian(chart);
-      T_a_[c] = translator_part(M_a_[c], J_ma, &J_ta_q_[c]);
-      mark(cached_translator_value[c] | cached_translator_jacobian[c]);
-    }
-    return J_ta_q_[c];
-  }
+  const TranslatorJacobianType& absolute_translator_jacobian(Chart chart = Chart::decoupled);
 
   // ---- any of the four motors by name ------------------------------------------------------
   /// M1, M2, M_r or M_a(chart).
-  const Motor<T>& motor(Motion motion, Chart chart = Chart::decoupled) {
-    switch (motion) {
-      case Motion::arm1:
-        return motor1();
-      case Motion::arm2:
-        return motor2();
-      case Motion::relative:
-        return relative_motor();
-      case Motion::absolute:
-        break;
-    }
-    return absolute_motor(chart);
-  }
+  const Motor<T>& motor(Motion motion, Chart chart = Chart::decoupled);
   /// Its Jacobian with respect to all of q (8 × N; an arm's motor has zero columns for the other
   /// arm's joints).
-  const MotorJacobianType& motor_jacobian(Motion motion, Chart chart = Chart::decoupled) {
-    switch (motion) {
-      case Motion::arm1:
-        return padded_arm_jacobian<1>();
-      case Motion::arm2:
-        return padded_arm_jacobian<2>();
-      case Motion::relative:
-        return relative_motor_jacobian();
-      case Motion::absolute:
-        break;
-    }
-    return absolute_motor_jacobian(chart);
-  }
+  const MotorJacobianType& motor_jacobian(Motion motion, Chart chart = Chart::decoupled);
 
   // ---- geometric (twist) Jacobians, 6 × N, rows [linear; angular] -------------------------
   /// Of M_r: frame 1's motion relative to frame 2; `world_aligned` = in frame 2's axes, `body` =
   /// in frame 1's axes. Computed on each call from the cached analytic Jacobian.
-  TwistJacobianType relative_twist_jacobian(JacobianFrame frame = JacobianFrame::world_aligned) {
-    const auto& J = relative_motor_jacobian();
-    return geometric_from_motor_jacobian(M_r_, J, frame);
-  }
+  TwistJacobianType relative_twist_jacobian(JacobianFrame frame = JacobianFrame::world_aligned);
   /// Of M_a: the absolute frame's motion; `world_aligned` = in world axes, `body` = in the
   /// absolute frame's axes.
   TwistJacobianType absolute_twist_jacobian(Chart chart = Chart::decoupled,
-                                            JacobianFrame frame = JacobianFrame::world_aligned) {
-    const auto& J = absolute_motor_jacobian(chart);
-    return geometric_from_motor_jacobian(M_a_[index(chart)], J, frame);
-  }
+                                            JacobianFrame frame = JacobianFrame::world_aligned);
 
   // ---- end-effector points and the cooperative pointpair (eq. 11–14) ----------------------
   /// X_k = M_k e0 M̃_k.
-  const Point<T>& point1() { return point_value<1>(); }
-  const Point<T>& point2() { return point_value<2>(); }
+  const Point<T>& point1();
+  const Point<T>& point2();
   /// ∂X_k/∂q_k, 5 × N_k (own arm's joints only).
-  const MultivectorJacobian<T, masks::point, N1>& point1_jacobian() {
-    point_with_jacobian<1>();
-    return J_x1_q1_;
-  }
-  const MultivectorJacobian<T, masks::point, N2>& point2_jacobian() {
-    point_with_jacobian<2>();
-    return J_x2_q2_;
-  }
+  const MultivectorJacobian<T, masks::point, N1>& point1_jacobian();
+  const MultivectorJacobian<T, masks::point, N2>& point2_jacobian();
   /// P = X1 ∧ X2.
-  const PointPair<T>& cooperative_pointpair() {
-    if (!has(cached_pointpair_value)) {
-      P_ = point1() ^ point2();
-      mark(cached_pointpair_value);
-    }
-    return P_;
-  }
+  const PointPair<T>& cooperative_pointpair();
   /// ∂P/∂q, 10 × N, columns [q1 | q2].
-  const PointPairJacobianType& cooperative_pointpair_jacobian() {
-    if (!has(cached_pointpair_jacobian)) {
-      const auto& J1 = point1_jacobian();
-      const auto& J2 = point2_jacobian();
-      P_ = cdts::cooperative_pointpair(X1_, J1, X2_, J2, &J_p_q_);
-      mark(cached_pointpair_value | cached_pointpair_jacobian);
-    }
-    return J_p_q_;
-  }
+  const PointPairJacobianType& cooperative_pointpair_jacobian();
 
   /// Computes every quantity above with its Jacobian (both charts only if asked): the "full
   /// evaluation" of the benchmarks.
-  void evaluate_all(bool both_charts = false) {
-    (void)cooperative_pointpair_jacobian();
-    (void)absolute_translator_jacobian(Chart::decoupled);
-    if (both_charts) (void)absolute_translator_jacobian(Chart::screw);
-  }
+  void evaluate_all(bool both_charts = false);
 
  private:
   // One bit per cached quantity.
@@ -476,5 +378,197 @@ class DualArmWorkspace {
   PointPair<T> P_;
   PointPairJacobianType J_p_q_;
 };
+
+// ---- the workspace's accessors, defined out of the class: not `inline`, so that the explicit
+// instantiation declarations below keep a program that links conga::precompiled from compiling
+// them again for the common rigs ----
+
+template <class T, int N1, int N2>
+auto DualArmWorkspace<T, N1, N2>::motor1() -> const Motor<T>& {
+  return arm_value<1>().motor;
+}
+
+template <class T, int N1, int N2>
+auto DualArmWorkspace<T, N1, N2>::motor2() -> const Motor<T>& {
+  return arm_value<2>().motor;
+}
+
+template <class T, int N1, int N2>
+auto DualArmWorkspace<T, N1, N2>::arm1() -> const ArmKinematics<T, N1>& {
+  return arm_with_jacobian<1>();
+}
+
+template <class T, int N1, int N2>
+auto DualArmWorkspace<T, N1, N2>::arm2() -> const ArmKinematics<T, N2>& {
+  return arm_with_jacobian<2>();
+}
+
+template <class T, int N1, int N2>
+auto DualArmWorkspace<T, N1, N2>::relative_motor() -> const Motor<T>& {
+  if (!has(cached_relative_value)) {
+    M_r_ = cdts::relative_motor(motor1(), motor2());
+    mark(cached_relative_value);
+  }
+  return M_r_;
+}
+
+template <class T, int N1, int N2>
+auto DualArmWorkspace<T, N1, N2>::relative_motor_jacobian() -> const MotorJacobianType& {
+  if (!has(cached_relative_jacobian)) {
+    const auto& a1 = arm1();
+    const auto& a2 = arm2();
+    M_r_ = cdts::relative_motor(a1, a2, &J_mr_q_);
+    mark(cached_relative_value | cached_relative_jacobian);
+  }
+  return J_mr_q_;
+}
+
+template <class T, int N1, int N2>
+auto DualArmWorkspace<T, N1, N2>::absolute_motor(Chart chart) -> const Motor<T>& {
+  const int c = index(chart);
+  if (!has(cached_absolute_value[c])) {
+    M_a_[c] = motor2() * half_motor(relative_motor(), chart);
+    mark(cached_absolute_value[c]);
+  }
+  return M_a_[c];
+}
+
+template <class T, int N1, int N2>
+auto DualArmWorkspace<T, N1, N2>::absolute_motor_jacobian(Chart chart) -> const MotorJacobianType& {
+  const int c = index(chart);
+  if (!has(cached_absolute_jacobian[c])) {
+    const auto& J_mr = relative_motor_jacobian();
+    M_a_[c] = cdts::absolute_motor(M_r_, J_mr, arm2(), chart, &J_ma_q_[c]);
+    mark(cached_absolute_value[c] | cached_absolute_jacobian[c]);
+  }
+  return J_ma_q_[c];
+}
+
+template <class T, int N1, int N2>
+auto DualArmWorkspace<T, N1, N2>::absolute_translator(Chart chart) -> const Translator<T>& {
+  const int c = index(chart);
+  if (!has(cached_translator_value[c])) {
+    T_a_[c] = translator_part(absolute_motor(chart));
+    mark(cached_translator_value[c]);
+  }
+  return T_a_[c];
+}
+
+template <class T, int N1, int N2>
+auto DualArmWorkspace<T, N1, N2>::absolute_translator_jacobian(Chart chart)
+    -> const TranslatorJacobianType& {
+  const int c = index(chart);
+  if (!has(cached_translator_jacobian[c])) {
+    const auto& J_ma = absolute_motor_jacobian(chart);
+    T_a_[c] = translator_part(M_a_[c], J_ma, &J_ta_q_[c]);
+    mark(cached_translator_value[c] | cached_translator_jacobian[c]);
+  }
+  return J_ta_q_[c];
+}
+
+template <class T, int N1, int N2>
+auto DualArmWorkspace<T, N1, N2>::motor(Motion motion, Chart chart) -> const Motor<T>& {
+  switch (motion) {
+    case Motion::arm1:
+      return motor1();
+    case Motion::arm2:
+      return motor2();
+    case Motion::relative:
+      return relative_motor();
+    case Motion::absolute:
+      break;
+  }
+  return absolute_motor(chart);
+}
+
+template <class T, int N1, int N2>
+auto DualArmWorkspace<T, N1, N2>::motor_jacobian(Motion motion, Chart chart)
+    -> const MotorJacobianType& {
+  switch (motion) {
+    case Motion::arm1:
+      return padded_arm_jacobian<1>();
+    case Motion::arm2:
+      return padded_arm_jacobian<2>();
+    case Motion::relative:
+      return relative_motor_jacobian();
+    case Motion::absolute:
+      break;
+  }
+  return absolute_motor_jacobian(chart);
+}
+
+template <class T, int N1, int N2>
+auto DualArmWorkspace<T, N1, N2>::relative_twist_jacobian(JacobianFrame frame)
+    -> TwistJacobianType {
+  const auto& J = relative_motor_jacobian();
+  return geometric_from_motor_jacobian(M_r_, J, frame);
+}
+
+template <class T, int N1, int N2>
+auto DualArmWorkspace<T, N1, N2>::absolute_twist_jacobian(Chart chart, JacobianFrame frame)
+    -> TwistJacobianType {
+  const auto& J = absolute_motor_jacobian(chart);
+  return geometric_from_motor_jacobian(M_a_[index(chart)], J, frame);
+}
+
+template <class T, int N1, int N2>
+auto DualArmWorkspace<T, N1, N2>::point1() -> const Point<T>& {
+  return point_value<1>();
+}
+
+template <class T, int N1, int N2>
+auto DualArmWorkspace<T, N1, N2>::point2() -> const Point<T>& {
+  return point_value<2>();
+}
+
+template <class T, int N1, int N2>
+auto DualArmWorkspace<T, N1, N2>::point1_jacobian()
+    -> const MultivectorJacobian<T, masks::point, N1>& {
+  point_with_jacobian<1>();
+  return J_x1_q1_;
+}
+
+template <class T, int N1, int N2>
+auto DualArmWorkspace<T, N1, N2>::point2_jacobian()
+    -> const MultivectorJacobian<T, masks::point, N2>& {
+  point_with_jacobian<2>();
+  return J_x2_q2_;
+}
+
+template <class T, int N1, int N2>
+auto DualArmWorkspace<T, N1, N2>::cooperative_pointpair() -> const PointPair<T>& {
+  if (!has(cached_pointpair_value)) {
+    P_ = point1() ^ point2();
+    mark(cached_pointpair_value);
+  }
+  return P_;
+}
+
+template <class T, int N1, int N2>
+auto DualArmWorkspace<T, N1, N2>::cooperative_pointpair_jacobian() -> const PointPairJacobianType& {
+  if (!has(cached_pointpair_jacobian)) {
+    const auto& J1 = point1_jacobian();
+    const auto& J2 = point2_jacobian();
+    P_ = cdts::cooperative_pointpair(X1_, J1, X2_, J2, &J_p_q_);
+    mark(cached_pointpair_value | cached_pointpair_jacobian);
+  }
+  return J_p_q_;
+}
+
+template <class T, int N1, int N2>
+auto DualArmWorkspace<T, N1, N2>::evaluate_all(bool both_charts) -> void {
+  (void)cooperative_pointpair_jacobian();
+  (void)absolute_translator_jacobian(Chart::decoupled);
+  if (both_charts) (void)absolute_translator_jacobian(Chart::screw);
+}
+
+#if defined(CONGA_PRECOMPILED)
+// The workspaces of the Panda rig (7 + 7) and of 6 + 6 and 7 + 6 arms, compiled once in
+// conga::precompiled (src/precompiled/dual_arm.cpp): about a third of a dual-arm program's
+// compile time (docs/benchmarks.md, compile time).
+extern template class DualArmWorkspace<double, 7, 7>;
+extern template class DualArmWorkspace<double, 6, 6>;
+extern template class DualArmWorkspace<double, 7, 6>;
+#endif
 
 }  // namespace conga::cdts
