@@ -12,7 +12,8 @@ using namespace conga;
 Motor<double> sample_motor(unsigned seed) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
-  return motor(std::array{u(rng), u(rng), u(rng)}, 2.0 * u(rng), std::array{u(rng), u(rng), u(rng)});
+  return motor(std::array{u(rng), u(rng), u(rng)}, 2.0 * u(rng),
+               std::array{u(rng), u(rng), u(rng)});
 }
 
 void motor_times_motor(benchmark::State& state) {
@@ -39,7 +40,8 @@ void sandwich(benchmark::State& state, Primitive x) {
 BENCHMARK_CAPTURE(sandwich, point, point(0.1, 0.2, 0.3));
 BENCHMARK_CAPTURE(sandwich, line, line(std::array{0.1, 0.2, 0.3}, std::array{0.0, 0.6, 0.8}));
 BENCHMARK_CAPTURE(sandwich, sphere, sphere(std::array{0.1, 0.2, 0.3}, 0.5));
-BENCHMARK_CAPTURE(sandwich, circle,
+BENCHMARK_CAPTURE(sandwich,
+                  circle,
                   circle(std::array{0.1, 0.2, 0.3}, std::array{0.0, 0.6, 0.8}, 0.5));
 
 void outer_point_point(benchmark::State& state) {

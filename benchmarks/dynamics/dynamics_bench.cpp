@@ -300,14 +300,14 @@ int main(int argc, char** argv) {
   };
   Peer peers[] = {
 #if defined(CONGA_HAVE_PINOCCHIO)
-      {"Pinocchio", &pinocchio_results},
+    {"Pinocchio", &pinocchio_results},
 #else
-      {"Pinocchio", nullptr},
+    {"Pinocchio", nullptr},
 #endif
 #if defined(CONGA_HAVE_KDL)
-      {"KDL", &kdl_results},
+    {"KDL", &kdl_results},
 #else
-      {"KDL", nullptr},
+    {"KDL", nullptr},
 #endif
   };
   const auto& in = inputs();

@@ -75,12 +75,13 @@ struct TcpPosition {
   bool operator()(const Q& q, optim::ValueRef r, optim::JacobianRef<14>* J) const {
     if (J != nullptr) {
       Eigen::Matrix<double, 6, 7> Jg;
-      const Motor<double> M = arm.end_effector(q.segment<7>(offset), &Jg,
-                                               JacobianFrame::world_aligned);
+      const Motor<double> M =
+          arm.end_effector(q.segment<7>(offset), &Jg, JacobianFrame::world_aligned);
       r.head<3>() = kinematics_detail::translation_of(M) - target;
       J->middleCols<7>(offset) = Jg.topRows<3>();
     } else {
-      r.head<3>() = kinematics_detail::translation_of(arm.end_effector(q.segment<7>(offset))) - target;
+      r.head<3>() =
+          kinematics_detail::translation_of(arm.end_effector(q.segment<7>(offset))) - target;
     }
     return true;
   }
@@ -110,10 +111,10 @@ struct Reach {
     Model m(horizon, optim::DoubleIntegrator{kDt, optim::Discretization::semi_implicit_euler});
     const ReachWeights& w = weights;
     for (int i = 0; i < 2; ++i)
-      m.add_configuration_residual(3, TcpPosition{arm(i), targets[i], 7 * i},
-                                   optim::NodeWeights{kDt * w.position_running,
-                                                      w.position_terminal},
-                                   i == 0 ? "tcp 1" : "tcp 2");
+      m.add_configuration_residual(
+          3, TcpPosition{arm(i), targets[i], 7 * i},
+          optim::NodeWeights{kDt * w.position_running, w.position_terminal},
+          i == 0 ? "tcp 1" : "tcp 2");
     // x − x₀ as the diagonal state regularisation (½σ‖x − x₀‖², derivatives in O(n_x)): the
     // same cost as a 28-row state residual with an identity Jacobian.
     m.set_state_regularization(x0, State::Ones(),
@@ -128,7 +129,8 @@ const Reach& reach() {
   return instance;
 }
 
-// ---- Eq. 26: tests/optim/ilqr_dual_arm_test.cpp's model, horizon 10 -------------------------------
+// ---- Eq. 26: tests/optim/ilqr_dual_arm_test.cpp's model, horizon 10
+// -------------------------------
 
 struct Eq26 {
   Model model;
@@ -178,7 +180,8 @@ Eq26 make_eq26(int horizon) {
   return Eq26{std::move(model), x0};
 }
 
-// ---- the cases ------------------------------------------------------------------------------------
+// ---- the cases
+// ------------------------------------------------------------------------------------
 
 std::vector<Control> zero_controls(int horizon) {
   return std::vector<Control>(static_cast<std::size_t>(horizon), Control::Zero());
@@ -298,12 +301,12 @@ BENCHMARK(Eq26_Cold)->Arg(10)->Unit(benchmark::kMicrosecond);
 BENCHMARK(Eq26_MpcStep)->Arg(10)->Unit(benchmark::kMicrosecond);
 BENCHMARK(Eq26_Phase_Gains)->Arg(10)->Unit(benchmark::kMicrosecond);
 
-// ---- --report_problem ----------------------------------------------------------------------------
+// ---- --report_problem
+// ----------------------------------------------------------------------------
 
 void print_vector(const char* name, const Eigen::Ref<const Eigen::VectorXd>& v, bool comma = true) {
   std::printf("\"%s\": [", name);
-  for (Eigen::Index i = 0; i < v.size(); ++i)
-    std::printf("%s%.17g", i == 0 ? "" : ", ", v[i]);
+  for (Eigen::Index i = 0; i < v.size(); ++i) std::printf("%s%.17g", i == 0 ? "" : ", ", v[i]);
   std::printf("]%s\n", comma ? "," : "");
 }
 
@@ -319,10 +322,10 @@ int report_problem() {
   const Reach& p = reach();
   const ReachWeights& w = p.weights;
   std::printf("{\n\"dt\": %.17g,\n", kDt);
-  std::printf("\"weights\": {\"position_running\": %.17g, \"position_terminal\": %.17g, "
-              "\"state_running\": %.17g, \"state_terminal\": %.17g, \"control\": %.17g},\n",
-              w.position_running, w.position_terminal, w.state_running, w.state_terminal,
-              w.control);
+  std::printf(
+      "\"weights\": {\"position_running\": %.17g, \"position_terminal\": %.17g, "
+      "\"state_running\": %.17g, \"state_terminal\": %.17g, \"control\": %.17g},\n",
+      w.position_running, w.position_terminal, w.state_running, w.state_terminal, w.control);
   print_vector("x0", p.x0);
   print_vector("target1", p.targets[0]);
   print_vector("target2", p.targets[1]);

@@ -65,8 +65,7 @@ void BM_ClosedLoopOneSecond(benchmark::State& state) {
     for (int k = 0; k < 1000; ++k) loop.step();
     simulated += 1.0;
   }
-  state.counters["realtime_factor"] =
-      benchmark::Counter(simulated, benchmark::Counter::kIsRate);
+  state.counters["realtime_factor"] = benchmark::Counter(simulated, benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_ClosedLoopOneSecond)->Unit(benchmark::kMillisecond);
 

@@ -1,13 +1,15 @@
 // A tour of the algebra: points, a motor, primitives moved by it, and the two logarithms.
 // Run it to see what conformal geometric algebra does with rigid motions.
-#include <conga/algebra.hpp>
 #include <cmath>
+#include <conga/algebra.hpp>
 #include <cstdio>
 
 using namespace conga;
 
 // Round-off such as -1e-17 would print as "-0.000"; show it as 0.
-static double tidy(double x) { return std::abs(x) < 5e-7 ? 0.0 : x; }
+static double tidy(double x) {
+  return std::abs(x) < 5e-7 ? 0.0 : x;
+}
 
 static void show(const char* what, const std::array<double, 3>& p) {
   std::printf("  %-34s (%7.3f, %7.3f, %7.3f)\n", what, tidy(p[0]), tidy(p[1]), tidy(p[2]));
@@ -18,7 +20,8 @@ int main() {
 
   const auto a = point(1.0, 0.0, 0.0), b = point(0.0, 2.0, 0.0);
   std::printf("Points are null vectors and their inner product is a distance:\n");
-  std::printf("  a.a = %.3f, a.b = %.3f = -|a-b|^2/2\n\n", scalar_product(a, a), scalar_product(a, b));
+  std::printf("  a.a = %.3f, a.b = %.3f = -|a-b|^2/2\n\n", scalar_product(a, a),
+              scalar_product(a, b));
 
   const double quarter_turn = 1.5707963267948966;
   const Motor<double> M = motor(rotor(0.0, 0.0, 1.0, quarter_turn), 0.5, 0.0, 1.0);
@@ -29,7 +32,8 @@ int main() {
   show("point a ->", position(apply(M, a)));
   const Line<double> L = apply(M, line(a, b));
   show("line through a and b, direction ->", direction(L));
-  const Circle<double> C = apply(M, circle(std::array{0.0, 0.0, 0.0}, std::array{1.0, 0.0, 0.0}, 0.5));
+  const Circle<double> C =
+      apply(M, circle(std::array{0.0, 0.0, 0.0}, std::array{1.0, 0.0, 0.0}, 0.5));
   show("circle (r 0.5, normal x), centre ->", circle_center(C));
   show("                           normal ->", circle_normal(C));
   const auto s = sphere_parameters(apply(M, sphere(std::array{0.0, 0.0, 0.0}, 2.0)));

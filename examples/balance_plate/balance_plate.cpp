@@ -36,11 +36,15 @@ namespace {
 using namespace conga;
 
 const char* hand_name(sim::DisturbanceTarget t) {
-  return t == sim::DisturbanceTarget::hand1 ? "hand1" : t == sim::DisturbanceTarget::hand2 ? "hand2" : "plate";
+  return t == sim::DisturbanceTarget::hand1   ? "hand1"
+         : t == sim::DisturbanceTarget::hand2 ? "hand2"
+                                              : "plate";
 }
 
-void write_summary(const std::string& path, const balance_plate::Options& o,
-                   const sim::PlateBalanceRun& run, const robots::DualArmRig<double, 7, 7>& rig) {
+void write_summary(const std::string& path,
+                   const balance_plate::Options& o,
+                   const sim::PlateBalanceRun& run,
+                   const robots::DualArmRig<double, 7, 7>& rig) {
   const sim::PlateBalanceMetrics& m = run.metrics;
   sim::JsonWriter j;
   j.begin_object();
@@ -48,7 +52,8 @@ void write_summary(const std::string& path, const balance_plate::Options& o,
   j.member("completed", !run.aborted).member("message", run.message);
   j.member("plant", o.plant).member("plant_status", sim::to_string(run.status));
   j.member("simulated_seconds", run.simulated_seconds);
-  j.member("hold_max_tilt_deg", m.hold_max_tilt_deg).member("push_max_tilt_deg", m.push_max_tilt_deg);
+  j.member("hold_max_tilt_deg", m.hold_max_tilt_deg)
+      .member("push_max_tilt_deg", m.push_max_tilt_deg);
   j.member("tilt_1s_after_push_deg", m.tilt_1s_after_push_deg);
   j.member("hold_max_grasp_error_m", m.hold_max_grasp_error_m);
   j.member("hold_max_grasp_error_rad", m.hold_max_grasp_error_rad);
@@ -109,8 +114,9 @@ int main(int argc, char** argv) {
       return 2;
     }
 #else
-    std::fprintf(stderr, "balance_plate: this build has no MuJoCo plant (component conga::mujoco; "
-                         "Debian: libmujoco-dev), so no --plant mujoco\n");
+    std::fprintf(stderr,
+                 "balance_plate: this build has no MuJoCo plant (component conga::mujoco; "
+                 "Debian: libmujoco-dev), so no --plant mujoco\n");
     return 2;
 #endif
   } else {
@@ -134,12 +140,14 @@ int main(int argc, char** argv) {
   ticks.reserve(static_cast<std::size_t>(o.duration * 100.0) + 2);
 #if defined(CONGA_EXAMPLES_HAVE_RENDER)
   std::vector<balance_plate::Frame> frames;
-  if (!o.video.empty()) frames.reserve(static_cast<std::size_t>(o.duration * balance_plate::frames_per_second) + 2);
+  if (!o.video.empty())
+    frames.reserve(static_cast<std::size_t>(o.duration * balance_plate::frames_per_second) + 2);
 #endif
-  std::printf("balance_plate: lift %.0f cm, hold, %s; %.1f s simulated at 1 kHz, MPC at 100 Hz, on %s\n",
-              100.0 * controller.parameters().lift_height,
-              o.push ? "push on one hand" : "no push", o.duration,
-              o.plant == "mujoco" ? "MuJoCo (plate held by finger friction)" : "conga's own plant");
+  std::printf(
+      "balance_plate: lift %.0f cm, hold, %s; %.1f s simulated at 1 kHz, MPC at 100 Hz, on %s\n",
+      100.0 * controller.parameters().lift_height, o.push ? "push on one hand" : "no push",
+      o.duration,
+      o.plant == "mujoco" ? "MuJoCo (plate held by finger friction)" : "conga's own plant");
   const sim::PlateBalanceRun run = sim::run_plate_balance(
       plant, controller, q0, settings,
       [&]([[maybe_unused]] const sim::PlateBalanceSample& s) {
@@ -151,40 +159,53 @@ int main(int argc, char** argv) {
           if (o.push && s.t >= o.push->start && s.t < o.push->start + o.push->duration) {
             f.pushing = true;
             f.push_force = o.push->force;
-            f.push_point = o.push->target == sim::DisturbanceTarget::plate
-                               ? s.plate.position
-                               : plant.hand_pose(o.push->target == sim::DisturbanceTarget::hand1 ? 0 : 1).position;
+            f.push_point =
+                o.push->target == sim::DisturbanceTarget::plate
+                    ? s.plate.position
+                    : plant.hand_pose(o.push->target == sim::DisturbanceTarget::hand1 ? 0 : 1)
+                          .position;
           }
           frames.push_back(f);
         }
 #endif
       },
-      [&](double t, double ms) { ticks.push_back({t, ms}); });
+      [&](double t, double ms) {
+        ticks.push_back({t, ms});
+      });
 
   const sim::PlateBalanceMetrics& m = run.metrics;
   // A claim is judged only when the run covered its phase (a short run may end before the hold).
-  const double hold_start = controller.parameters().lift_start +
-                            controller.parameters().lift_duration + settings.settle;
+  const double hold_start =
+      controller.parameters().lift_start + controller.parameters().lift_duration + settings.settle;
   const bool judged_hold = run.simulated_seconds >= hold_start;
-  const bool judged_push = o.push && run.simulated_seconds >= o.push->start + o.push->duration + settings.recovery;
+  const bool judged_push =
+      o.push && run.simulated_seconds >= o.push->start + o.push->duration + settings.recovery;
   const auto figure = [](double v, const char* format) {
     char text[64];
-    if (std::isfinite(v)) std::snprintf(text, sizeof text, format, v);
-    else std::snprintf(text, sizeof text, "n/a");
+    if (std::isfinite(v))
+      std::snprintf(text, sizeof text, format, v);
+    else
+      std::snprintf(text, sizeof text, "n/a");
     return std::string(text);
   };
   std::printf("  run: %s (plant %s), %.2f s simulated, real-time factor %.1f\n", run.message,
               sim::to_string(run.status), run.simulated_seconds, run.timing.realtime_factor);
   std::printf("  lift: %s mm (claim 200 ± 5)\n", figure(1e3 * m.lift_height_m, "%.1f").c_str());
-  std::printf("  hold: tilt ≤ %.4f° (claim ≤ 1°), grasp error ≤ %.3f mm / %.4f rad (claim ≤ 2 mm / 0.01 rad)\n",
-              m.hold_max_tilt_deg, 1e3 * m.hold_max_grasp_error_m, m.hold_max_grasp_error_rad);
+  std::printf(
+      "  hold: tilt ≤ %.4f° (claim ≤ 1°), grasp error ≤ %.3f mm / %.4f rad (claim ≤ 2 mm / 0.01 "
+      "rad)\n",
+      m.hold_max_tilt_deg, 1e3 * m.hold_max_grasp_error_m, m.hold_max_grasp_error_rad);
   if (o.push)
-    std::printf("  push: peak tilt %s° (claim ≤ 5°), 1 s later %s° (claim ≤ 1°), other arm moved %.3f rad\n",
-                figure(m.push_max_tilt_deg, "%.3f").c_str(), figure(m.tilt_1s_after_push_deg, "%.4f").c_str(),
-                m.other_arm_motion_rad);
-  std::printf("  torque saturations: %ld steps; MPC: %ld ticks, %ld failed, solve mean %.3f ms, max %.3f ms\n",
-              m.torque_limit_violations, m.mpc_ticks, m.mpc_failed_ticks, run.timing.mpc_mean_solve_ms,
-              run.timing.mpc_max_solve_ms);
+    std::printf(
+        "  push: peak tilt %s° (claim ≤ 5°), 1 s later %s° (claim ≤ 1°), other arm moved %.3f "
+        "rad\n",
+        figure(m.push_max_tilt_deg, "%.3f").c_str(),
+        figure(m.tilt_1s_after_push_deg, "%.4f").c_str(), m.other_arm_motion_rad);
+  std::printf(
+      "  torque saturations: %ld steps; MPC: %ld ticks, %ld failed, solve mean %.3f ms, max %.3f "
+      "ms\n",
+      m.torque_limit_violations, m.mpc_ticks, m.mpc_failed_ticks, run.timing.mpc_mean_solve_ms,
+      run.timing.mpc_max_solve_ms);
   bool claims = !run.aborted && m.torque_limit_violations == 0;
   if (judged_hold)
     claims = claims && std::abs(m.lift_height_m - 0.2) <= 0.005 && m.hold_max_tilt_deg <= 1.0 &&
@@ -192,7 +213,9 @@ int main(int argc, char** argv) {
   if (judged_push) claims = claims && m.push_max_tilt_deg <= 5.0 && m.tilt_1s_after_push_deg <= 1.0;
   std::printf("  claims: %s%s\n", claims ? "hold" : "FAIL",
               !judged_hold ? " (the run ended before the hold: lift and hold not judged)"
-              : o.push && !judged_push ? " (the run ended before the push was over: push not judged)" : "");
+              : o.push && !judged_push
+                  ? " (the run ended before the push was over: push not judged)"
+                  : "");
 
   int status = claims ? 0 : 1;
   try {
@@ -208,8 +231,9 @@ int main(int argc, char** argv) {
       Eigen::Matrix<double, 14, 1> limits;
       limits << rig.arm1.effort_limits(), rig.arm2.effort_limits();
       balance_plate::write_plots(o.plots, log, ticks, limits);
-      std::printf("  wrote plots into %s: tilt, grasp_error, height, torques, mpc_solve_time (.png)\n",
-                  o.plots.c_str());
+      std::printf(
+          "  wrote plots into %s: tilt, grasp_error, height, torques, mpc_solve_time (.png)\n",
+          o.plots.c_str());
     }
     if (!o.video.empty()) {
 #if defined(CONGA_EXAMPLES_HAVE_RENDER)

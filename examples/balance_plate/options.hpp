@@ -15,7 +15,7 @@ struct Options {
   double duration = 6.0;
   std::optional<conga::sim::Disturbance> push;
   std::uint64_t seed = 1;
-  double noise = 0.0;  // σ of the measured q [rad]; q̇ gets 10σ [rad/s]
+  double noise = 0.0;       // σ of the measured q [rad]; q̇ gets 10σ [rad/s]
   double plate_mass = 1.0;  // [kg], the plant's and the controller's
   std::string json, csv, plots, video;
   bool realtime_check = false;
@@ -24,8 +24,10 @@ struct Options {
 
 inline const char* usage() {
   return "usage: balance_plate [--duration S] [--push HAND FX FY FZ START LENGTH | --no-push]\n"
-         "                     [--seed N] [--noise STD] [--plate-mass KG] [--json PATH] [--csv PATH]\n"
-         "                     [--plots DIR] [--video PATH] [--realtime-check] [--plant own|mujoco]\n"
+         "                     [--seed N] [--noise STD] [--plate-mass KG] [--json PATH] [--csv "
+         "PATH]\n"
+         "                     [--plots DIR] [--video PATH] [--realtime-check] [--plant "
+         "own|mujoco]\n"
          "  HAND is 1, 2 or plate; forces in N (world axes), START and LENGTH in s.\n"
          "  Default push: hand 1, (20, 0, 0) N at t = 3 s for 0.5 s.\n"
          "  --plant mujoco runs on MuJoCo, the plate held by the fingers' friction (needs a build\n"
@@ -69,10 +71,14 @@ inline Options parse(int argc, char** argv) {
         throw std::invalid_argument("--duration must be in (0, 3600] s");
     } else if (opt == "--push") {
       const std::string hand = next();
-      if (hand == "1") push.target = conga::sim::DisturbanceTarget::hand1;
-      else if (hand == "2") push.target = conga::sim::DisturbanceTarget::hand2;
-      else if (hand == "plate") push.target = conga::sim::DisturbanceTarget::plate;
-      else throw std::invalid_argument("--push: HAND is 1, 2 or plate, not '" + hand + "'");
+      if (hand == "1")
+        push.target = conga::sim::DisturbanceTarget::hand1;
+      else if (hand == "2")
+        push.target = conga::sim::DisturbanceTarget::hand2;
+      else if (hand == "plate")
+        push.target = conga::sim::DisturbanceTarget::plate;
+      else
+        throw std::invalid_argument("--push: HAND is 1, 2 or plate, not '" + hand + "'");
       for (int k = 0; k < 3; ++k) push.force[k] = number(next(), "--push force");
       push.start = number(next(), "--push START");
       push.duration = number(next(), "--push LENGTH");

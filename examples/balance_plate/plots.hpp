@@ -34,10 +34,11 @@ inline void write_plots(const std::string& dir,
                         const Eigen::Matrix<double, 14, 1>& torque_limits) {
   namespace fs = std::filesystem;
   if (std::system("command -v gnuplot >/dev/null 2>&1") != 0)
-    throw std::runtime_error("gnuplot is not installed (Debian: gnuplot-nox; scripts/install-deps.sh)");
+    throw std::runtime_error(
+        "gnuplot is not installed (Debian: gnuplot-nox; scripts/install-deps.sh)");
   fs::create_directories(dir);
-  const fs::path work = fs::temp_directory_path() /
-                        ("conga-plots-" + std::to_string(static_cast<long>(::getpid())));
+  const fs::path work =
+      fs::temp_directory_path() / ("conga-plots-" + std::to_string(static_cast<long>(::getpid())));
   fs::create_directories(work);
   const std::vector<std::string> columns = conga::sim::sample_log_columns();
   const auto column = [&](const std::string& name) {
@@ -56,7 +57,8 @@ inline void write_plots(const std::string& dir,
            << 1e3 * log.value(r, column("grasp2_err_rad")) << '\t'
            << 100.0 * (log.value(r, column("plate_z")) - z0);
       for (int j = 0; j < 14; ++j) {
-        const std::string name = "tau" + std::to_string(j / 7 + 1) + "_" + std::to_string(j % 7 + 1);
+        const std::string name =
+            "tau" + std::to_string(j / 7 + 1) + "_" + std::to_string(j % 7 + 1);
         data << '\t' << log.value(r, column(name)) / torque_limits[j];
       }
       data << '\n';
@@ -65,7 +67,9 @@ inline void write_plots(const std::string& dir,
     for (const TickTime& t : ticks) tick_data << t.t << '\t' << t.ms << '\n';
     if (!data || !tick_data) throw std::runtime_error("cannot write plot data in " + work.string());
   }
-  const auto out = [&](const std::string& name) { return (fs::path(dir) / ("." + name + ".tmp")).string(); };
+  const auto out = [&](const std::string& name) {
+    return (fs::path(dir) / ("." + name + ".tmp")).string();
+  };
   std::ofstream script(work / "plots.gp");
   script << "set terminal pngcairo size 900,380 font 'sans,10'\n"
             "set grid\nset key top right\nset xlabel 'time [s]'\n"

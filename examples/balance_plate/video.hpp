@@ -64,16 +64,17 @@ inline std::string write_video(const std::string& path,
     for (std::size_t i = 0; i < frames.size(); ++i) {
       char name[32];
       std::snprintf(name, sizeof name, "frame_%05zu.png", i);
-      conga::render::write_png(renderer.render(frame_scene(rig, frames[i], plate_size), camera, width, height),
-                               dir / name);
+      conga::render::write_png(
+          renderer.render(frame_scene(rig, frames[i], plate_size), camera, width, height),
+          dir / name);
     }
     return dir.string() + " (ffmpeg not found: PNG frames)";
   }
   const fs::path target(path);
   const fs::path temporary = target.parent_path() / ("." + target.filename().string() + ".tmp.mp4");
   const std::string command = "ffmpeg -loglevel error -y -f rawvideo -pix_fmt rgba -s " +
-                              std::to_string(width) + "x" + std::to_string(height) + " -r 30 -i - " +
-                              "-pix_fmt yuv420p -c:v libx264 -preset veryfast '" +
+                              std::to_string(width) + "x" + std::to_string(height) +
+                              " -r 30 -i - " + "-pix_fmt yuv420p -c:v libx264 -preset veryfast '" +
                               temporary.string() + "'";
   FILE* pipe = popen(command.c_str(), "w");
   if (pipe == nullptr) throw std::runtime_error("cannot start ffmpeg: " + command);

@@ -6,6 +6,8 @@
 ///
 /// One header is convenient; a translation unit that needs only the algebra compiles faster with
 /// `conga/algebra.hpp` (docs/benchmarks.md, compile time).
+// The layers in their order, not the alphabet's:
+// clang-format off
 #include "conga/algebra.hpp"
 #include "conga/algebra/eigen.hpp"
 #include "conga/algebra/product_matrix.hpp"
@@ -14,3 +16,4 @@
 #include "conga/dynamics.hpp"
 #include "conga/cdts.hpp"
 #include "conga/optim.hpp"
+// clang-format on

@@ -206,7 +206,8 @@ const DualVector& PlateBalanceController::torque(double t,
   if (!s.planned || t >= s.plan_time + s.parameters.dt - 1e-9) s.plan(t, q, qd);
   // Node 0 of the plan, integrated exactly with its constant q̈ over τ = t − t_plan.
   const double tau_time = std::max(0.0, t - s.plan_time);
-  const DualVector q_ref = s.plan_q + tau_time * s.plan_qd + (0.5 * tau_time * tau_time) * s.plan_qdd;
+  const DualVector q_ref =
+      s.plan_q + tau_time * s.plan_qd + (0.5 * tau_time * tau_time) * s.plan_qdd;
   const DualVector qd_ref = s.plan_qd + tau_time * s.plan_qdd;
   const DualVector qdd = s.plan_qdd + s.parameters.position_gain * (q_ref - q) +
                          s.parameters.velocity_gain * (qd_ref - qd);
@@ -227,10 +228,18 @@ Eigen::Vector3d PlateBalanceController::absolute_position() const {
 const optim::IlqrSummary& PlateBalanceController::last_summary() const noexcept {
   return state_->summary;
 }
-double PlateBalanceController::last_solve_ms() const noexcept { return state_->last_solve_ms; }
-long PlateBalanceController::ticks() const noexcept { return state_->ticks; }
-long PlateBalanceController::failed_ticks() const noexcept { return state_->failed_ticks; }
-bool PlateBalanceController::last_input_ok() const noexcept { return state_->input_ok; }
+double PlateBalanceController::last_solve_ms() const noexcept {
+  return state_->last_solve_ms;
+}
+long PlateBalanceController::ticks() const noexcept {
+  return state_->ticks;
+}
+long PlateBalanceController::failed_ticks() const noexcept {
+  return state_->failed_ticks;
+}
+bool PlateBalanceController::last_input_ok() const noexcept {
+  return state_->input_ok;
+}
 const PlateBalanceParameters& PlateBalanceController::parameters() const noexcept {
   return state_->parameters;
 }

@@ -1,4 +1,5 @@
-// The start of experiment D by inverse kinematics (include/conga/sim/plate_grasp_configuration.hpp).
+// The start of experiment D by inverse kinematics
+// (include/conga/sim/plate_grasp_configuration.hpp).
 #include "conga/sim/plate_grasp_configuration.hpp"
 
 #include <stdexcept>
@@ -13,10 +14,9 @@
 
 namespace conga::sim {
 
-DualVector plate_grasp_configuration(
-    const robots::DualArmRig<double, 7, 7>& rig,
-    const Eigen::Vector3d& center,
-    double half_span) {
+DualVector plate_grasp_configuration(const robots::DualArmRig<double, 7, 7>& rig,
+                                     const Eigen::Vector3d& center,
+                                     double half_span) {
   const cdts::DualArm<double, 7, 7> system(rig.arm1, rig.arm2);
   auto ws = cdts::make_workspace(system);
   const DualVector q_ready = dual_panda_ready();
@@ -41,6 +41,5 @@ DualVector plate_grasp_configuration(
                              summary.brief_report() + ")");
   return q;
 }
-
 
 }  // namespace conga::sim

@@ -97,13 +97,12 @@ class GaussianSource {
 
 }  // namespace
 
-std::array<Vector6d, 2> plate_load_wrenches(
-    const Eigen::Vector3d& plate_center,
-    double plate_mass,
-    const Eigen::Vector3d& gravity,
-    const std::array<Eigen::Vector3d, 2>& hand_positions,
-    const GraspParameters& grasp,
-    std::array<bool, 2> active) {
+std::array<Vector6d, 2> plate_load_wrenches(const Eigen::Vector3d& plate_center,
+                                            double plate_mass,
+                                            const Eigen::Vector3d& gravity,
+                                            const std::array<Eigen::Vector3d, 2>& hand_positions,
+                                            const GraspParameters& grasp,
+                                            std::array<bool, 2> active) {
   Eigen::Matrix<double, 6, 6> K = Eigen::Matrix<double, 6, 6>::Zero();
   K.diagonal() << grasp.translational_stiffness, grasp.translational_stiffness,
       grasp.translational_stiffness, grasp.rotational_stiffness, grasp.rotational_stiffness,
@@ -305,10 +304,9 @@ struct RigidPlatePlant::State {
     }
     if (options_.with_plate) {
       const Eigen::Matrix3d R = plate_orientation_.toRotationMatrix();
-      E.plate_kinetic =
-          0.5 * options_.plate.mass * plate_velocity_.squaredNorm() +
-          0.5 * plate_angular_velocity_.dot(R * plate_inertia_body_ * R.transpose() *
-                                            plate_angular_velocity_);
+      E.plate_kinetic = 0.5 * options_.plate.mass * plate_velocity_.squaredNorm() +
+                        0.5 * plate_angular_velocity_.dot(R * plate_inertia_body_ * R.transpose() *
+                                                          plate_angular_velocity_);
       E.plate_potential = -options_.plate.mass * options_.gravity.dot(plate_position_);
       for (std::size_t i = 0; i < 2; ++i)
         if (grasp_active_[i]) {
@@ -356,8 +354,7 @@ struct RigidPlatePlant::State {
       grasp_rotation_[i] = rotation_vector(hand_orientation_[i] * grasp.conjugate());
       // G_i's plate block: the twist of the plate point under the hand, [v − r × ω; ω].
       plate_to_point_[i].setIdentity();
-      plate_to_point_[i].topRightCorner<3, 3>() =
-          -skew(hand_position_[i] - plate_position_);
+      plate_to_point_[i].topRightCorner<3, 3>() = -skew(hand_position_[i] - plate_position_);
     }
   }
 
@@ -573,8 +570,7 @@ struct RigidPlatePlant::State {
     if (options_.with_plate) {
       plate_position_ += h * plate_velocity_;
       plate_orientation_ =
-          (quaternion_exp(h * plate_angular_velocity_) * plate_orientation_)
-              .normalized();
+          (quaternion_exp(h * plate_angular_velocity_) * plate_orientation_).normalized();
     }
   }
 
@@ -598,10 +594,9 @@ struct RigidPlatePlant::State {
     if (!finite) return PlantStatus::non_finite_state;
     const DivergenceLimits& d = options_.divergence;
     if (qd_.cwiseAbs().maxCoeff() > d.max_joint_speed) return PlantStatus::diverged;
-    if (options_.with_plate &&
-        (plate_velocity_.norm() > d.max_plate_speed ||
-         plate_angular_velocity_.norm() > d.max_plate_angular_speed ||
-         plate_position_.norm() > d.max_plate_distance))
+    if (options_.with_plate && (plate_velocity_.norm() > d.max_plate_speed ||
+                                plate_angular_velocity_.norm() > d.max_plate_angular_speed ||
+                                plate_position_.norm() > d.max_plate_distance))
       return PlantStatus::diverged;
     bool lost = false;
     for (std::size_t i = 0; i < 2; ++i) {
@@ -669,38 +664,86 @@ RigidPlatePlant::~RigidPlatePlant() = default;
 PlantStatus RigidPlatePlant::reset(const DualVector& q, const DualVector& qd) {
   return state_->reset(q, qd);
 }
-PlantStatus RigidPlatePlant::step(const DualVector& tau) { return state_->step(tau); }
-PlantStatus RigidPlatePlant::status() const { return state_->status(); }
-double RigidPlatePlant::time_step() const { return state_->time_step(); }
-double RigidPlatePlant::time() const { return state_->time(); }
-const DualVector& RigidPlatePlant::q() const { return state_->q(); }
-const DualVector& RigidPlatePlant::qd() const { return state_->qd(); }
-const DualVector& RigidPlatePlant::measured_q() const { return state_->measured_q(); }
-const DualVector& RigidPlatePlant::measured_qd() const { return state_->measured_qd(); }
-const DualVector& RigidPlatePlant::applied_torque() const { return state_->applied_torque(); }
-Pose RigidPlatePlant::plate_pose() const { return state_->plate_pose(); }
-Pose RigidPlatePlant::hand_pose(int i) const { return state_->hand_pose(i); }
-GraspError RigidPlatePlant::grasp_error(int i) const { return state_->grasp_error(i); }
-void RigidPlatePlant::add_disturbance(const Disturbance& d) { state_->add_disturbance(d); }
-void RigidPlatePlant::clear_disturbances() { state_->clear_disturbances(); }
-const PlantCounters& RigidPlatePlant::counters() const { return state_->counters(); }
+PlantStatus RigidPlatePlant::step(const DualVector& tau) {
+  return state_->step(tau);
+}
+PlantStatus RigidPlatePlant::status() const {
+  return state_->status();
+}
+double RigidPlatePlant::time_step() const {
+  return state_->time_step();
+}
+double RigidPlatePlant::time() const {
+  return state_->time();
+}
+const DualVector& RigidPlatePlant::q() const {
+  return state_->q();
+}
+const DualVector& RigidPlatePlant::qd() const {
+  return state_->qd();
+}
+const DualVector& RigidPlatePlant::measured_q() const {
+  return state_->measured_q();
+}
+const DualVector& RigidPlatePlant::measured_qd() const {
+  return state_->measured_qd();
+}
+const DualVector& RigidPlatePlant::applied_torque() const {
+  return state_->applied_torque();
+}
+Pose RigidPlatePlant::plate_pose() const {
+  return state_->plate_pose();
+}
+Pose RigidPlatePlant::hand_pose(int i) const {
+  return state_->hand_pose(i);
+}
+GraspError RigidPlatePlant::grasp_error(int i) const {
+  return state_->grasp_error(i);
+}
+void RigidPlatePlant::add_disturbance(const Disturbance& d) {
+  state_->add_disturbance(d);
+}
+void RigidPlatePlant::clear_disturbances() {
+  state_->clear_disturbances();
+}
+const PlantCounters& RigidPlatePlant::counters() const {
+  return state_->counters();
+}
 const RigidPlatePlantOptions& RigidPlatePlant::options() const noexcept {
   return state_->options();
 }
-const Chain<double, 7>& RigidPlatePlant::arm(int i) const { return state_->arm(i); }
-const dynamics::Model<double, 7>& RigidPlatePlant::model(int i) const { return state_->model(i); }
-bool RigidPlatePlant::grasp_active(int i) const { return state_->grasp_active(i); }
+const Chain<double, 7>& RigidPlatePlant::arm(int i) const {
+  return state_->arm(i);
+}
+const dynamics::Model<double, 7>& RigidPlatePlant::model(int i) const {
+  return state_->model(i);
+}
+bool RigidPlatePlant::grasp_active(int i) const {
+  return state_->grasp_active(i);
+}
 const Eigen::Vector3d& RigidPlatePlant::plate_velocity() const noexcept {
   return state_->plate_velocity();
 }
 const Eigen::Vector3d& RigidPlatePlant::plate_angular_velocity() const noexcept {
   return state_->plate_angular_velocity();
 }
-Vector6d RigidPlatePlant::grasp_deflection(int i) const { return state_->grasp_deflection(i); }
-Pose RigidPlatePlant::grasp_offset(int i) const { return state_->grasp_offset(i); }
-Vector6d RigidPlatePlant::grasp_wrench(int i) const { return state_->grasp_wrench(i); }
-std::array<Vector6d, 2> RigidPlatePlant::load_wrenches() const { return state_->load_wrenches(); }
-double RigidPlatePlant::plate_tilt() const { return state_->plate_tilt(); }
-PlantEnergy RigidPlatePlant::energy() { return state_->energy(); }
+Vector6d RigidPlatePlant::grasp_deflection(int i) const {
+  return state_->grasp_deflection(i);
+}
+Pose RigidPlatePlant::grasp_offset(int i) const {
+  return state_->grasp_offset(i);
+}
+Vector6d RigidPlatePlant::grasp_wrench(int i) const {
+  return state_->grasp_wrench(i);
+}
+std::array<Vector6d, 2> RigidPlatePlant::load_wrenches() const {
+  return state_->load_wrenches();
+}
+double RigidPlatePlant::plate_tilt() const {
+  return state_->plate_tilt();
+}
+PlantEnergy RigidPlatePlant::energy() {
+  return state_->energy();
+}
 
 }  // namespace conga::sim

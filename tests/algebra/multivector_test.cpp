@@ -16,7 +16,9 @@ static_assert(std::is_trivially_copyable_v<Circle<double>>);
 static_assert(std::is_standard_layout_v<Motor<double>>);
 static_assert(!std::is_polymorphic_v<Motor<double>>);
 
-TEST(Multivector, SizeOfAMotorIsEightScalars) { EXPECT_EQ(sizeof(Motor<double>), 8 * sizeof(double)); }
+TEST(Multivector, SizeOfAMotorIsEightScalars) {
+  EXPECT_EQ(sizeof(Motor<double>), 8 * sizeof(double));
+}
 
 TEST(Multivector, MotorCoefficientOrder) {
   Motor<double> m{{0, 1, 2, 3, 4, 5, 6, 7}};

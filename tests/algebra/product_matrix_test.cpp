@@ -42,19 +42,19 @@ TEST(ProductMatrices, EqualTheTypedProducts) {
     const auto C = test::random_multivector<Circle<double>>(rng);
     const auto L = test::random_multivector<Line<double>>(rng);
     const auto S = test::random_multivector<Sphere<double>>(rng);
-    check_product_matrices<ProductKind::geometric>(
-        M, test::random_multivector<Motor<double>>(rng), "motor motor");
+    check_product_matrices<ProductKind::geometric>(M, test::random_multivector<Motor<double>>(rng),
+                                                   "motor motor");
     check_product_matrices<ProductKind::geometric>(M, X, "motor point");
-    check_product_matrices<ProductKind::outer>(
-        X, test::random_multivector<Point<double>>(rng), "point ^ point");
+    check_product_matrices<ProductKind::outer>(X, test::random_multivector<Point<double>>(rng),
+                                               "point ^ point");
     check_product_matrices<ProductKind::outer>(C, P, "circle ^ pair");
     check_product_matrices<ProductKind::commutator>(C, P, "circle x pair");
     check_product_matrices<ProductKind::commutator>(S, P, "sphere x pair");
-    check_product_matrices<ProductKind::commutator>(
-        L, test::random_multivector<Line<double>>(rng), "line x line");
+    check_product_matrices<ProductKind::commutator>(L, test::random_multivector<Line<double>>(rng),
+                                                    "line x line");
     check_product_matrices<ProductKind::left_contraction>(X, C, "point | circle");
-    check_product_matrices<ProductKind::scalar>(
-        X, test::random_multivector<Point<double>>(rng), "point . point");
+    check_product_matrices<ProductKind::scalar>(X, test::random_multivector<Point<double>>(rng),
+                                                "point . point");
   }
 }
 

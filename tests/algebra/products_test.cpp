@@ -64,10 +64,18 @@ TEST(Products, RandomDenseMultivectors) {
     const auto a = test::random_multivector<Dense<double>>(rng);
     const auto b = test::random_multivector<Dense<double>>(rng);
     const Dense32 da = to_dense(a), db = to_dense(b);
-    EXPECT_LT(test::max_abs_diff(to_dense(Dense<double>(a * b)), test::reference(RefKind::geometric, da, db)), 1e-12);
-    EXPECT_LT(test::max_abs_diff(to_dense(Dense<double>(a ^ b)), test::reference(RefKind::outer, da, db)), 1e-12);
-    EXPECT_LT(test::max_abs_diff(to_dense(Dense<double>(a | b)), test::reference(RefKind::left_contraction, da, db)), 1e-12);
-    EXPECT_LT(test::max_abs_diff(to_dense(Dense<double>(commutator(a, b))), test::reference(RefKind::commutator, da, db)), 1e-12);
+    EXPECT_LT(test::max_abs_diff(to_dense(Dense<double>(a * b)),
+                                 test::reference(RefKind::geometric, da, db)),
+              1e-12);
+    EXPECT_LT(
+        test::max_abs_diff(to_dense(Dense<double>(a ^ b)), test::reference(RefKind::outer, da, db)),
+        1e-12);
+    EXPECT_LT(test::max_abs_diff(to_dense(Dense<double>(a | b)),
+                                 test::reference(RefKind::left_contraction, da, db)),
+              1e-12);
+    EXPECT_LT(test::max_abs_diff(to_dense(Dense<double>(commutator(a, b))),
+                                 test::reference(RefKind::commutator, da, db)),
+              1e-12);
   }
 }
 
@@ -78,10 +86,17 @@ void check_typed(std::mt19937& rng) {
     const auto a = test::random_multivector<A>(rng);
     const auto b = test::random_multivector<B>(rng);
     const Dense32 da = to_dense(a), db = to_dense(b);
-    EXPECT_LT(test::max_abs_diff(to_dense(eval(a * b)), test::reference(RefKind::geometric, da, db)), 1e-12);
-    EXPECT_LT(test::max_abs_diff(to_dense(eval(a ^ b)), test::reference(RefKind::outer, da, db)), 1e-12);
-    EXPECT_LT(test::max_abs_diff(to_dense(eval(a | b)), test::reference(RefKind::left_contraction, da, db)), 1e-12);
-    EXPECT_LT(test::max_abs_diff(to_dense(eval(commutator(a, b))), test::reference(RefKind::commutator, da, db)), 1e-12);
+    EXPECT_LT(
+        test::max_abs_diff(to_dense(eval(a * b)), test::reference(RefKind::geometric, da, db)),
+        1e-12);
+    EXPECT_LT(test::max_abs_diff(to_dense(eval(a ^ b)), test::reference(RefKind::outer, da, db)),
+              1e-12);
+    EXPECT_LT(test::max_abs_diff(to_dense(eval(a | b)),
+                                 test::reference(RefKind::left_contraction, da, db)),
+              1e-12);
+    EXPECT_LT(test::max_abs_diff(to_dense(eval(commutator(a, b))),
+                                 test::reference(RefKind::commutator, da, db)),
+              1e-12);
   }
 }
 
@@ -104,8 +119,8 @@ TEST(Products, TypedSparseOperands) {
 TEST(Products, MotorProductStaysAMotor) {
   static_assert(decltype(std::declval<Motor<double>>() * std::declval<Motor<double>>())::mask ==
                 masks::motor);
-  static_assert(decltype(std::declval<Rotor<double>>() * std::declval<Translator<double>>())::mask ==
-                masks::motor);
+  static_assert(decltype(std::declval<Rotor<double>>() *
+                         std::declval<Translator<double>>())::mask == masks::motor);
   static_assert(decltype(std::declval<Point<double>>() ^ std::declval<Point<double>>())::mask ==
                 masks::point_pair);
 }

@@ -40,22 +40,37 @@ inline Dense32 orthogonal_outer(const Dense32& a, const Dense32& b) {
 /// Our blade order, written as vector lists (1..3 = e1..e3, 4 = e0, 5 = e∞).
 inline const std::vector<std::vector<int>>& blade_vectors() {
   static const std::vector<std::vector<int>> names = {
-      {},        {1},       {2},       {3},       {4},          {5},       {2, 3},    {3, 1},
-      {1, 2},    {1, 5},    {2, 5},    {3, 5},    {4, 1},       {4, 2},    {4, 3},    {4, 5},
-      {1, 2, 3}, {2, 3, 5}, {3, 1, 5}, {1, 2, 5}, {4, 1, 5},    {4, 2, 5}, {4, 3, 5}, {4, 2, 3},
-      {4, 3, 1}, {4, 1, 2}, {1, 2, 3, 5}, {4, 2, 3, 5}, {4, 3, 1, 5}, {4, 1, 2, 5}, {1, 2, 3, 4},
-      {1, 2, 3, 4, 5}};
+      {},           {1},          {2},          {3},
+      {4},          {5},          {2, 3},       {3, 1},
+      {1, 2},       {1, 5},       {2, 5},       {3, 5},
+      {4, 1},       {4, 2},       {4, 3},       {4, 5},
+      {1, 2, 3},    {2, 3, 5},    {3, 1, 5},    {1, 2, 5},
+      {4, 1, 5},    {4, 2, 5},    {4, 3, 5},    {4, 2, 3},
+      {4, 3, 1},    {4, 1, 2},    {1, 2, 3, 5}, {4, 2, 3, 5},
+      {4, 3, 1, 5}, {4, 1, 2, 5}, {1, 2, 3, 4}, {1, 2, 3, 4, 5}};
   return names;
 }
 
 inline Dense32 orthogonal_vector(int v) {
   Dense32 r = Dense32::Zero();
   switch (v) {
-    case 1: r[1] = 1; break;
-    case 2: r[2] = 1; break;
-    case 3: r[4] = 1; break;
-    case 4: r[8] = -0.5; r[16] = 0.5; break;  // e0 = ½(e− − e+)
-    case 5: r[8] = 1; r[16] = 1; break;       // e∞ = e+ + e−
+    case 1:
+      r[1] = 1;
+      break;
+    case 2:
+      r[2] = 1;
+      break;
+    case 3:
+      r[4] = 1;
+      break;
+    case 4:
+      r[8] = -0.5;
+      r[16] = 0.5;
+      break;  // e0 = ½(e− − e+)
+    case 5:
+      r[8] = 1;
+      r[16] = 1;
+      break;  // e∞ = e+ + e−
   }
   return r;
 }
@@ -67,7 +82,8 @@ inline const Eigen::Matrix<double, 32, 32>& null_to_orthogonal_matrix() {
     for (int i = 0; i < 32; ++i) {
       Dense32 b = Dense32::Zero();
       b[0] = 1.0;
-      for (int v : blade_vectors()[static_cast<std::size_t>(i)]) b = orthogonal_outer(b, orthogonal_vector(v));
+      for (int v : blade_vectors()[static_cast<std::size_t>(i)])
+        b = orthogonal_outer(b, orthogonal_vector(v));
       out.col(i) = b;
     }
     return out;
@@ -79,7 +95,9 @@ inline const Eigen::Matrix<double, 32, 32>& orthogonal_to_null_matrix() {
   return m;
 }
 
-inline int blade_grade(int i) { return static_cast<int>(blade_vectors()[static_cast<std::size_t>(i)].size()); }
+inline int blade_grade(int i) {
+  return static_cast<int>(blade_vectors()[static_cast<std::size_t>(i)].size());
+}
 
 /// Reference geometric product on our (null, signed) blade coefficients.
 inline Dense32 reference_product(const Dense32& a, const Dense32& b) {

@@ -32,6 +32,8 @@ inline Motor<double> random_motor(std::mt19937& rng) {
   return motor(random_vector3(rng), angle(rng), random_vector3(rng, 2.0));
 }
 
-inline double max_abs_diff(const Dense32& a, const Dense32& b) { return (a - b).cwiseAbs().maxCoeff(); }
+inline double max_abs_diff(const Dense32& a, const Dense32& b) {
+  return (a - b).cwiseAbs().maxCoeff();
+}
 
 }  // namespace conga::test

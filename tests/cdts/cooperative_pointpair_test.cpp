@@ -117,8 +117,7 @@ TEST(CooperativePointpair, JacobianIsNotTheStackOfThePointJacobians) {
   const PointPair<double> P = cdts::cooperative_pointpair(X1, J_x1, X2, J_x2, &J_p);
 
   // Cooperative residual Π × P and its Jacobian.
-  constexpr Mask coop =
-      product_mask_v<ProductKind::commutator, masks::plane, masks::point_pair>;
+  constexpr Mask coop = product_mask_v<ProductKind::commutator, masks::plane, masks::point_pair>;
   const Multivector<double, coop> E = commutator(plane_target, P);
   Eigen::Matrix<double, mask_size(coop), 13> J_coop;
   cdts::commutator_columns<masks::point_pair>(plane_target, J_p, J_coop);

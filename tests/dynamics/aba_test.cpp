@@ -24,8 +24,10 @@ class AbaOracle : public ::testing::TestWithParam<PandaVariant> {};
 
 TEST_P(AbaOracle, MatchesPinocchio) {
   const double worst = conga::test::worst_error_against_pinocchio_aba(
-      GetParam(), 1e-9, [](const auto& model, auto& data, const Vec7& q, const Vec7& v,
-                           const Vec7& tau) -> Vec7 { return aba(model, data, q, v, tau); });
+      GetParam(), 1e-9,
+      [](const auto& model, auto& data, const Vec7& q, const Vec7& v, const Vec7& tau) -> Vec7 {
+        return aba(model, data, q, v, tau);
+      });
   std::cout << "[ aba vs pinocchio " << conga::test::variant_key(GetParam())
             << " ] worst |Δ| = " << worst << " rad/s²\n";
 }

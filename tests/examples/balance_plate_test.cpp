@@ -26,15 +26,16 @@ std::string read_text(const std::filesystem::path& p) {
 
 TEST(BalancePlateProgram, DefaultRunHoldsEveryClaimAndWritesItsFigures) {
   const auto dir = scratch_directory("balance_plate_default");
-  const auto run = run_program("'" + program + "' --duration 4.6 --json '" +
-                               (dir / "run.json").string() + "' --csv '" + (dir / "run.csv").string() + "'");
+  const auto run =
+      run_program("'" + program + "' --duration 4.6 --json '" + (dir / "run.json").string() +
+                  "' --csv '" + (dir / "run.csv").string() + "'");
   ASSERT_EQ(run.exit_code, 0) << run.output;
   EXPECT_NE(run.output.find("claims: hold"), std::string::npos) << run.output;
   const json j = conga::test::read_json(dir / "run.json");
-  for (const char* key : {"hold_max_tilt_deg", "push_max_tilt_deg", "tilt_1s_after_push_deg",
-                          "hold_max_grasp_error_m", "hold_max_grasp_error_rad", "lift_height_m",
-                          "torque_limit_violations", "realtime_factor", "mpc_max_solve_ms", "push",
-                          "rig"})
+  for (const char* key :
+       {"hold_max_tilt_deg", "push_max_tilt_deg", "tilt_1s_after_push_deg",
+        "hold_max_grasp_error_m", "hold_max_grasp_error_rad", "lift_height_m",
+        "torque_limit_violations", "realtime_factor", "mpc_max_solve_ms", "push", "rig"})
     EXPECT_TRUE(j.contains(key)) << key;
   EXPECT_LE(j["hold_max_tilt_deg"].get<double>(), 1.0);
   EXPECT_LE(j["push_max_tilt_deg"].get<double>(), 5.0);
@@ -73,11 +74,13 @@ TEST(BalancePlateProgram, TheSameSeedGivesTheSameLogBitForBit) {
 TEST(BalancePlateProgram, WritesPlotsAndAVideo) {
   if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) GTEST_SKIP() << "no gnuplot";
   const auto dir = scratch_directory("balance_plate_outputs");
-  std::string command = "'" + program + "' --duration 0.5 --no-push --plots '" + (dir / "plots").string() + "'";
+  std::string command =
+      "'" + program + "' --duration 0.5 --no-push --plots '" + (dir / "plots").string() + "'";
   if (CONGA_TEST_HAVE_RENDER) command += " --video '" + (dir / "run.mp4").string() + "'";
   const auto run = run_program(command);
   ASSERT_EQ(run.exit_code, 0) << run.output;
-  for (const char* png : {"tilt.png", "grasp_error.png", "height.png", "torques.png", "mpc_solve_time.png"}) {
+  for (const char* png :
+       {"tilt.png", "grasp_error.png", "height.png", "torques.png", "mpc_solve_time.png"}) {
     const auto p = dir / "plots" / png;
     ASSERT_TRUE(std::filesystem::exists(p)) << p;
     EXPECT_EQ(read_text(p).substr(1, 3), "PNG");
@@ -90,8 +93,9 @@ TEST(BalancePlateProgram, WritesPlotsAndAVideo) {
 }
 
 TEST(BalancePlateProgram, BadArgumentsAreRejectedWithStatus2) {
-  for (const char* args : {"--json ''", "--csv x.csv --json x.csv", "--duration nan", "--duration -1",
-                           "--push 3 1 0 0 1 1", "--push 1 1 0", "--bogus", "--plate-mass 0"}) {
+  for (const char* args :
+       {"--json ''", "--csv x.csv --json x.csv", "--duration nan", "--duration -1",
+        "--push 3 1 0 0 1 1", "--push 1 1 0", "--bogus", "--plate-mass 0"}) {
     const auto run = run_program("'" + program + "' " + args);
     EXPECT_EQ(run.exit_code, 2) << args << "\n" << run.output;
     EXPECT_NE(run.output.find("usage"), std::string::npos) << args;
@@ -102,14 +106,16 @@ TEST(BalancePlateProgram, AnUnwritableOutputIsReportedAndLeavesNoPartialFile) {
   const auto dir = scratch_directory("balance_plate_unwritable");
   { std::ofstream(dir / "not_a_dir") << "x"; }
   const auto bad = dir / "not_a_dir" / "run.csv";
-  const auto run = run_program("'" + program + "' --duration 0.2 --no-push --csv '" + bad.string() + "'");
+  const auto run =
+      run_program("'" + program + "' --duration 0.2 --no-push --csv '" + bad.string() + "'");
   EXPECT_EQ(run.exit_code, 3) << run.output;
   EXPECT_NE(run.output.find("not_a_dir"), std::string::npos) << run.output;
   EXPECT_EQ(read_text(dir / "not_a_dir"), "x");
 }
 
 TEST(BalancePlateProgram, AnAbsurdPushOrPlateEndsWithAStatusNotACrash) {
-  for (const char* args : {"--push 1 1e6 0 0 0.5 0.2 --duration 1.5", "--plate-mass 300 --duration 2"}) {
+  for (const char* args :
+       {"--push 1 1e6 0 0 0.5 0.2 --duration 1.5", "--plate-mass 300 --duration 2"}) {
     const auto run = run_program("'" + program + "' " + args);
     EXPECT_EQ(run.exit_code, 1) << args << "\n" << run.output;
     EXPECT_NE(run.output.find("claims: FAIL"), std::string::npos) << args << "\n" << run.output;

@@ -59,9 +59,8 @@ Model dual_shaped_model(bool limits, bool regularized = false) {
 }
 
 TEST(IlqrAllocation, SolvesAndMpcTicksAllocateNothingAfterWarmUp) {
-  for (const auto& [limits, regularized] :
-       {std::pair{false, false}, std::pair{true, false}, std::pair{false, true},
-        std::pair{true, true}}) {
+  for (const auto& [limits, regularized] : {std::pair{false, false}, std::pair{true, false},
+                                            std::pair{false, true}, std::pair{true, true}}) {
     const Model model = dual_shaped_model(limits, regularized);
     IlqrSolver<14, 28, 14> solver;
     IlqrSummary summary;

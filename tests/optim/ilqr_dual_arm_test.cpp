@@ -31,8 +31,8 @@ Q level_configuration() {
 
 double tilt_of(cdts::DualArmWorkspace<double, 7, 7>& ws, const Q& q) {
   ws.set_configuration(q);
-  const auto d = direction(apply(ws.absolute_motor(), line(std::array{0.0, 0.0, 0.0},
-                                                           std::array{0.0, 0.0, 1.0})));
+  const auto d = direction(
+      apply(ws.absolute_motor(), line(std::array{0.0, 0.0, 0.0}, std::array{0.0, 0.0, 1.0})));
   return std::acos(std::min(1.0, std::abs(d[2]) / std::hypot(d[0], d[1], d[2])));
 }
 

@@ -12,8 +12,8 @@
 #include <vector>
 
 #include "common/jacobian_tester.hpp"
-#include "optim/exhaustive_box_qp.hpp"
 #include "conga/optim/ilqr.hpp"
+#include "optim/exhaustive_box_qp.hpp"
 
 namespace {
 
@@ -79,8 +79,8 @@ struct Lqr {
 
   Model general_model(int horizon) const {
     Model model(horizon, kNq, kNx, kNu,
-                [this](const State& x, const Control& u, State& next,
-                       StateMatrix<kNx, kNu>* fx, InputMatrix<kNx, kNu>* fu) {
+                [this](const State& x, const Control& u, State& next, StateMatrix<kNx, kNu>* fx,
+                       InputMatrix<kNx, kNu>* fu) {
                   next = A * x + B * u + c;
                   if (fx) *fx = A;
                   if (fu) *fu = B;
@@ -101,7 +101,11 @@ struct DenseLqr {
   MatrixXd G;  // equality constraints G z = h
   VectorXd h;
 
-  DenseLqr(const Lqr& p, int horizon, const MatrixXd& A, const MatrixXd& B, const VectorXd& c,
+  DenseLqr(const Lqr& p,
+           int horizon,
+           const MatrixXd& A,
+           const MatrixXd& B,
+           const VectorXd& c,
            const State& x0)
       : N(horizon) {
     const int nz = N * (kNx + kNu);
@@ -124,8 +128,7 @@ struct DenseLqr {
         M.block(row + 3, xcol(k), 2, kNx) = wx * p.E;
         m.segment(row + 3, 2) = wx * p.e;
       }
-      if (k < N)
-        M.block(row + 5, ucol(k), kNu, kNu) = p.R.cwiseSqrt().asDiagonal();
+      if (k < N) M.block(row + 5, ucol(k), kNu, kNu) = p.R.cwiseSqrt().asDiagonal();
     }
     G = MatrixXd::Zero(N * kNx, nz);
     h = VectorXd::Zero(N * kNx);
@@ -158,10 +161,11 @@ struct DenseLqr {
 double worst_difference(const Solver& solver, const VectorXd& z, int N) {
   double worst = 0.0;
   for (int k = 1; k <= N; ++k)
-    worst = std::max(worst, (solver.states()[k] - z.segment((k - 1) * kNx, kNx)).cwiseAbs().maxCoeff());
+    worst =
+        std::max(worst, (solver.states()[k] - z.segment((k - 1) * kNx, kNx)).cwiseAbs().maxCoeff());
   for (int k = 0; k < N; ++k)
-    worst = std::max(worst,
-                     (solver.controls()[k] - z.segment(N * kNx + k * kNu, kNu)).cwiseAbs().maxCoeff());
+    worst = std::max(
+        worst, (solver.controls()[k] - z.segment(N * kNx + k * kNu, kNu)).cwiseAbs().maxCoeff());
   return worst;
 }
 
@@ -267,7 +271,8 @@ Model nonlinear_model(int N, Discretization discretization = Discretization::exa
 
 /// Asserts ∂J/∂u of the solver against central differences of the total cost at random
 /// controls (each J(U) by an independent solver's roll-out).
-void expect_cost_gradient_matches_finite_differences(const Model& model, const State& x0,
+void expect_cost_gradient_matches_finite_differences(const Model& model,
+                                                     const State& x0,
                                                      unsigned seed) {
   const int N = model.horizon();
   std::vector<Control> U(static_cast<std::size_t>(N));
@@ -350,8 +355,8 @@ TEST(Ilqr, NonlinearProblemConvergesWithAMonotoneCostHistory) {
 
 /// Condensed box-constrained LQR: x = Φx₀ + ΓU built by simulating unit controls, then every
 /// active set of U tried (exhaustive, independent of the backward pass).
-VectorXd dense_box_lqr(const Model& model, const State& x0, int N, const Lqr& p, double lo,
-                       double hi) {
+VectorXd dense_box_lqr(
+    const Model& model, const State& x0, int N, const Lqr& p, double lo, double hi) {
   const int nU = N * kNu;
   const auto simulate = [&](const VectorXd& U) {
     std::vector<State> X(N + 1);
@@ -370,7 +375,8 @@ VectorXd dense_box_lqr(const Model& model, const State& x0, int N, const Lqr& p,
       r.segment(k * 7, 3) = wq * (p.C * X[k].head<kNq>() - p.d);
       r.segment(k * 7 + 3, 2) = wx * (p.E * X[k] - p.e);
       r.segment(k * 7 + 5, 2) =
-          k < N ? VectorXd(p.R.cwiseSqrt().cwiseProduct(U.segment(k * kNu, kNu))) : VectorXd::Zero(2);
+          k < N ? VectorXd(p.R.cwiseSqrt().cwiseProduct(U.segment(k * kNu, kNu)))
+                : VectorXd::Zero(2);
     }
     return r;
   };
@@ -401,7 +407,8 @@ TEST(Ilqr, ControlLimitsMatchADenseBoxConstrainedSolve) {
     const VectorXd reference = dense_box_lqr(model, x0, N, p, lo, hi);
     ASSERT_EQ(reference.size(), N * kNu);
     for (int k = 0; k < N; ++k)
-      EXPECT_LT((solver.controls()[k] - reference.segment(k * kNu, kNu)).cwiseAbs().maxCoeff(), 1e-10)
+      EXPECT_LT((solver.controls()[k] - reference.segment(k * kNu, kNu)).cwiseAbs().maxCoeff(),
+                1e-10)
           << "seed " << seed << " node " << k;
     // Clamped controls have no feedback.
     for (int k = 0; k < N; ++k) {
@@ -552,16 +559,14 @@ TEST(Ilqr, BadInputGetsAStatusNeverAThrowOrNaN) {
   EXPECT_EQ(solver.solve(empty, State::Zero()).status, IlqrStatus::bad_input);
   // A residual that refuses to evaluate, and one that returns NaN.
   Model refusing(5, DoubleIntegrator{0.01});
-  refusing.add_configuration_residual(
-      1, [](const Vector<kNq>&, ValueRef r, JacobianRef<kNq>*) {
-        r[0] = 0.0;
-        return false;
-      });
+  refusing.add_configuration_residual(1, [](const Vector<kNq>&, ValueRef r, JacobianRef<kNq>*) {
+    r[0] = 0.0;
+    return false;
+  });
   EXPECT_EQ(solver.solve(refusing, State::Zero()).status, IlqrStatus::numerical_failure);
   Model nan_term(5, DoubleIntegrator{0.01});
-  nan_term.add_configuration_residual(1, [nan](const Vector<kNq>&, ValueRef r, JacobianRef<kNq>*) {
-    r[0] = nan;
-  });
+  nan_term.add_configuration_residual(
+      1, [nan](const Vector<kNq>&, ValueRef r, JacobianRef<kNq>*) { r[0] = nan; });
   const IlqrSummary ns = solver.solve(nan_term, State::Zero());
   EXPECT_EQ(ns.status, IlqrStatus::numerical_failure);
   for (const Control& u : solver.controls()) EXPECT_TRUE(u.allFinite());
@@ -576,12 +581,11 @@ TEST(Ilqr, TermsFailingOnlyAwayFromTheStartAreStepsRefusedNotFailures) {
   // The residual refuses beyond q₀ > 0.5 while its minimum is at q₀ = 1: the solver must stop
   // honestly (not `converged`) and keep a finite trajectory.
   Model model(10, DoubleIntegrator{0.05});
-  model.add_configuration_residual(
-      1, [](const Vector<kNq>& q, ValueRef r, JacobianRef<kNq>* J) {
-        r[0] = q[0] - 1.0;
-        if (J) (*J)(0, 0) = 1.0;
-        return q[0] <= 0.5;
-      });
+  model.add_configuration_residual(1, [](const Vector<kNq>& q, ValueRef r, JacobianRef<kNq>* J) {
+    r[0] = q[0] - 1.0;
+    if (J) (*J)(0, 0) = 1.0;
+    return q[0] <= 0.5;
+  });
   model.set_control_weight(1e-3);
   Solver solver;
   const IlqrSummary s = solver.solve(model, State::Zero());
@@ -634,8 +638,8 @@ TEST(OcpModel, NodeIndexedTermsSeeTheirNode) {
   for (int k = 0; k < 5; ++k) EXPECT_EQ(seen[k], k);
 }
 
-
-// ---- the diagonal state regularisation ------------------------------------------------------------
+// ---- the diagonal state regularisation
+// ------------------------------------------------------------
 
 /// The nonlinear problem without its velocity term, plus ½σ Σ d(x − x̂)² either as the model's
 /// diagonal regularisation or as the equivalent state residual diag(√d)(x − x̂) with weights σ.

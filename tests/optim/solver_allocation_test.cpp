@@ -20,9 +20,9 @@ namespace conga::optim {
 namespace {
 
 using ::conga::test::no_traffic;
+using ::conga::test::Traffic;
 using ::conga::test::traffic_of;
 using test::PlanarArm;
-using ::conga::test::Traffic;
 
 TEST(SolverAllocation, TheCountersSeeAllocations) {
   // Proof that the harness works: each counter notices an allocation of its kind.

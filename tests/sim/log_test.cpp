@@ -59,7 +59,7 @@ TEST(SampleLog, RowsHoldTheSampledValuesAndParseBackExactly) {
   ASSERT_EQ(log.size(), 21u);
   EXPECT_EQ(log.value(0, 0), 0.0);
   EXPECT_EQ(log.value(20, 0), 20 * 0.001);
-  EXPECT_EQ(log.value(20, 29), 87.0);  // tau1_1 after saturation
+  EXPECT_EQ(log.value(20, 29), 87.0);                                     // tau1_1 after saturation
   EXPECT_TRUE(std::isnan(log.value(0, SampleLog::numeric_columns - 1)));  // no solve at t = 0
   EXPECT_EQ(log.value(3, SampleLog::numeric_columns - 1), 1.0);
   EXPECT_EQ(log.status(20), PlantStatus::ok);

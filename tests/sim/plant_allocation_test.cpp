@@ -24,7 +24,11 @@ long allocations_in(F&& f) {
 
 TEST(PlantAllocation, TheCountersSeeAllocations) {
   EXPECT_GE(allocations_in([] { std::vector<double> v(100, 1.0); }), 1);
-  EXPECT_GE(allocations_in([] { Eigen::VectorXd v(50); v.setZero(); }), 1);
+  EXPECT_GE(allocations_in([] {
+              Eigen::VectorXd v(50);
+              v.setZero();
+            }),
+            1);
 }
 
 TEST(PlantAllocation, SteppingAndRecordingAllocateNothing) {
@@ -74,9 +78,8 @@ TEST(PlantAllocation, FailurePathsAllocateNothing) {
             0);
   plant.add_disturbance({DisturbanceTarget::plate, 0.0, 0.01, Eigen::Vector3d(1e6, 0.0, 0.0),
                          Eigen::Vector3d::Zero()});
-  EXPECT_EQ(allocations_in([&] {
-              EXPECT_EQ(plant.reset(test::home(), DualVector::Zero()), PlantStatus::ok);
-            }),
+  EXPECT_EQ(allocations_in(
+                [&] { EXPECT_EQ(plant.reset(test::home(), DualVector::Zero()), PlantStatus::ok); }),
             0);
   EXPECT_EQ(allocations_in([&] { EXPECT_EQ(plant.step(bad), PlantStatus::non_finite_input); }), 0);
   SampleLog log(1);

@@ -39,8 +39,8 @@ class HoldController {
       const dynamics::ExternalWrench<double> w{load[static_cast<std::size_t>(i)],
                                                dynamics::WrenchFrame::world_aligned};
       const Vector7d qi = q.segment<7>(7 * i);
-      tau.segment<7>(7 * i) = dynamics::rnea(plant.model(i), data_[static_cast<std::size_t>(i)],
-                                             qi, Vector7d::Zero(), Vector7d::Zero(), &w);
+      tau.segment<7>(7 * i) = dynamics::rnea(plant.model(i), data_[static_cast<std::size_t>(i)], qi,
+                                             Vector7d::Zero(), Vector7d::Zero(), &w);
     }
     tau += kp_ * (q_ref - q) - kd_ * qd;
     return tau;

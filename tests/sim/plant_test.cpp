@@ -58,8 +58,8 @@ TEST(Plant, ARigidPlatePlantIsDrivenThroughTheInterface) {
   EXPECT_EQ(plant.measured_q(), plant.q());  // no noise by default
   EXPECT_EQ(plant.applied_torque(), DualVector::Zero());
   EXPECT_GT(plant.grasp_error(0).translation, 0.0);  // the plate's weight strains the grasps
-  plant.add_disturbance({DisturbanceTarget::hand1, 0.0, 1.0, Eigen::Vector3d::UnitX(),
-                         Eigen::Vector3d::Zero()});
+  plant.add_disturbance(
+      {DisturbanceTarget::hand1, 0.0, 1.0, Eigen::Vector3d::UnitX(), Eigen::Vector3d::Zero()});
   plant.clear_disturbances();
   // Time is a step count (a reset restarts it): 100 steps are 0.1 s.
   EXPECT_DOUBLE_EQ(run_through_interface(plant, 100), 0.1);

@@ -29,7 +29,8 @@ TEST(PlateBalanceAllocation, StepsAndMpcTicksAllocateNothingAfterWarmUp) {
   plant.add_disturbance(push);
   ASSERT_EQ(plant.reset(q0, sim::DualVector::Zero()), sim::PlantStatus::ok);
   const auto step = [&] {
-    const sim::DualVector& tau = controller.torque(plant.time(), plant.measured_q(), plant.measured_qd());
+    const sim::DualVector& tau =
+        controller.torque(plant.time(), plant.measured_q(), plant.measured_qd());
     plant.step(tau);
     log.record(plant);
   };

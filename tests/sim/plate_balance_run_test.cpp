@@ -60,9 +60,13 @@ void lift_hold_push(const sim::RigidPlatePlantOptions& options) {
   EXPECT_EQ(m.mpc_ticks, 500);
 }
 
-TEST(PlateBalanceRun, LiftsHoldsLevelAndRecoversFromAPush) { lift_hold_push({}); }
+TEST(PlateBalanceRun, LiftsHoldsLevelAndRecoversFromAPush) {
+  lift_hold_push({});
+}
 
-TEST(PlateBalanceRun, ASoftGraspWorksToo) { lift_hold_push(soft_grasp()); }
+TEST(PlateBalanceRun, ASoftGraspWorksToo) {
+  lift_hold_push(soft_grasp());
+}
 
 TEST(PlateBalanceRun, UndisturbedHoldKeepsTheRobotsStill) {
   const auto rig = robots::dual_panda_rig();

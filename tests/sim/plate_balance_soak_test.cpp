@@ -48,7 +48,8 @@ TEST(PlateBalanceSoak, AnHourOfRandomPushesWithoutDivergenceOrLimitViolations) {
       plant, controller, q0, settings,
       [&](const sim::PlateBalanceSample& s) { worst_tilt = std::max(worst_tilt, s.tilt_deg); });
   std::printf("soak: %.0f s simulated, %d pushes, worst tilt %.3f deg, rtf %.1f, MPC max %.2f ms\n",
-              duration, pushes, worst_tilt, run.timing.realtime_factor, run.timing.mpc_max_solve_ms);
+              duration, pushes, worst_tilt, run.timing.realtime_factor,
+              run.timing.mpc_max_solve_ms);
   ASSERT_FALSE(run.aborted) << run.message;
   EXPECT_EQ(run.metrics.torque_limit_violations, 0);
   EXPECT_EQ(run.metrics.mpc_failed_ticks, 0);

@@ -12,8 +12,8 @@
 namespace conga::sim {
 namespace {
 
-using test::home;
 using test::HoldController;
+using test::home;
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -110,8 +110,8 @@ TEST(RigidPlatePlant, EqualHandMotionsCarryThePlate) {
     const double s = std::min(1.0, k / 1000.0);
     const double blend = s * s * (3.0 - 2.0 * s);
     ASSERT_EQ(plant.step(ctl.torque(plant, home() + blend * (target - home()))), PlantStatus::ok);
-    worst_error = std::max({worst_error, plant.grasp_error(0).translation,
-                            plant.grasp_error(1).translation});
+    worst_error =
+        std::max({worst_error, plant.grasp_error(0).translation, plant.grasp_error(1).translation});
   }
   const Eigen::Vector3d hand_moved = plant.hand_pose(0).position - hand0.position;
   const Eigen::Vector3d plate_moved = plant.plate_pose().position - plate0.position;

@@ -26,25 +26,25 @@ TEST(Umbrella, OneIncludeServesEveryHeaderOnlyLayer) {
   auto workspace = cdts::make_workspace(system);
   workspace->set_configuration(q);
   const Motor<double> relative = workspace->relative_motor();
-  const Eigen::Vector3d target = Eigen::Map<const Eigen::Vector3d>(
-                                     position(workspace->point1()).data()) +
-                                 Eigen::Vector3d(0.0, 0.0, 0.05);
+  const Eigen::Vector3d target =
+      Eigen::Map<const Eigen::Vector3d>(position(workspace->point1()).data()) +
+      Eigen::Vector3d(0.0, 0.0, 0.05);
   const cdts::MotorTargetResidual keep(workspace, cdts::Motion::relative, relative);
   optim::Problem<14> problem;
   problem.add_residual(keep.rows(), keep, 1.0, "keep M_r");
-  problem.add_constraint(3,
-                         [&](const Eigen::Matrix<double, 14, 1>& x, optim::ValueRef c,
-                             optim::JacobianRef<14>* J) {
-                           workspace->set_configuration(x);
-                           const auto p = position(workspace->point1());
-                           for (int i = 0; i < 3; ++i) c[i] = p[i] - target[i];
-                           if (J != nullptr) {
-                             J->setZero();
-                             J->leftCols<7>() = workspace->point1_jacobian().topRows<3>();
-                           }
-                           return true;
-                         },
-                         "x1 = target");
+  problem.add_constraint(
+      3,
+      [&](const Eigen::Matrix<double, 14, 1>& x, optim::ValueRef c, optim::JacobianRef<14>* J) {
+        workspace->set_configuration(x);
+        const auto p = position(workspace->point1());
+        for (int i = 0; i < 3; ++i) c[i] = p[i] - target[i];
+        if (J != nullptr) {
+          J->setZero();
+          J->leftCols<7>() = workspace->point1_jacobian().topRows<3>();
+        }
+        return true;
+      },
+      "x1 = target");
   problem.set_bounds(system.lower_limits(), system.upper_limits());
   Eigen::Matrix<double, 14, 1> solution = q;
   const optim::Summary summary = optim::solve(problem, solution);

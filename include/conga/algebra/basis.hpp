@@ -96,7 +96,9 @@ constexpr std::array<int, 32> make_index_of_bits() {
 }
 inline constexpr std::array<int, 32> index_of_bits = make_index_of_bits();
 
-constexpr int grade_of(int blade_index) { return std::popcount(basis[blade_index].bits); }
+constexpr int grade_of(int blade_index) {
+  return std::popcount(basis[blade_index].bits);
+}
 
 /// Up to 8 (mask, coefficient) pairs; duplicates are merged on insertion.
 struct TermList {
@@ -196,9 +198,15 @@ constexpr TermList basis_product(int i, int j) {
 }  // namespace detail
 
 /// Mask helpers.
-constexpr Mask bit(int blade_index) { return Mask{1} << blade_index; }
-constexpr int mask_size(Mask m) { return std::popcount(m); }
-constexpr bool contains(Mask m, int blade_index) { return (m >> blade_index) & 1u; }
+constexpr Mask bit(int blade_index) {
+  return Mask{1} << blade_index;
+}
+constexpr int mask_size(Mask m) {
+  return std::popcount(m);
+}
+constexpr bool contains(Mask m, int blade_index) {
+  return (m >> blade_index) & 1u;
+}
 /// Position of a blade inside the storage of a multivector of mask m.
 constexpr int storage_index(Mask m, int blade_index) {
   return std::popcount(m & (bit(blade_index) - 1u));

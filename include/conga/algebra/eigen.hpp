@@ -65,7 +65,8 @@ template <class T>
 template <class T>
 [[nodiscard]] Motor<T> motor_from_matrix(const Eigen::Matrix<T, 4, 4>& H) {
   const Eigen::Quaternion<T> q(Eigen::Matrix<T, 3, 3>(H.template topLeftCorner<3, 3>()));
-  return motor_from_quaternion_translation(q, Eigen::Matrix<T, 3, 1>(H.template topRightCorner<3, 1>()));
+  return motor_from_quaternion_translation(
+      q, Eigen::Matrix<T, 3, 1>(H.template topRightCorner<3, 1>()));
 }
 
 template <class T>

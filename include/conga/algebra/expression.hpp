@@ -53,8 +53,10 @@ struct SumExpr : expression_base {
 
  private:
   template <class A, class B, class O, std::size_t... I>
-  static constexpr void combine([[maybe_unused]] const A& a, [[maybe_unused]] const B& b,
-                                [[maybe_unused]] O& out, std::index_sequence<I...>) {
+  static constexpr void combine([[maybe_unused]] const A& a,
+                                [[maybe_unused]] const B& b,
+                                [[maybe_unused]] O& out,
+                                std::index_sequence<I...>) {
     (combine_one<I>(a, b, out), ...);
   }
   template <std::size_t I, class A, class B, class O>
@@ -102,9 +104,12 @@ constexpr int involution_sign(Involution kind, int grade) {
   const int reverse = ((grade * (grade - 1) / 2) % 2) ? -1 : 1;
   const int involute = (grade % 2) ? -1 : 1;
   switch (kind) {
-    case Involution::reverse: return reverse;
-    case Involution::grade_involution: return involute;
-    case Involution::clifford_conjugate: return reverse * involute;
+    case Involution::reverse:
+      return reverse;
+    case Involution::grade_involution:
+      return involute;
+    case Involution::clifford_conjugate:
+      return reverse * involute;
   }
   return 1;
 }

@@ -10,7 +10,7 @@ template <class T, int Rows, int Cols>
 struct Jacobian {
   static constexpr int rows = Rows;
   static constexpr int cols = Cols;
-  std::array<T, static_cast<std::size_t>(Rows * Cols)> data{};  ///< row-major
+  std::array<T, static_cast<std::size_t>(Rows* Cols)> data{};  ///< row-major
 
   [[nodiscard]] constexpr T& operator()(int r, int c) noexcept {
     return data[static_cast<std::size_t>(r * Cols + c)];

@@ -40,10 +40,13 @@ class Multivector : public expression_base {
 
   /// Evaluates an expression whose blades all belong to M. Dropping blades is never implicit:
   /// use grade<k>() or project<Mask>() to say so.
+  // clang-format 14 splits this requires-clause differently on every run:
+  // clang-format off
   template <expression E>
     requires(!std::is_same_v<E, Multivector> && std::is_same_v<typename E::scalar_type, T>)
   constexpr Multivector(const E& e)  // NOLINT(google-explicit-constructor): expression evaluation
       : c(e.template eval<M>().c) {
+    // clang-format on
     static_assert((E::mask & ~M) == 0,
                   "the expression has blades the target type cannot hold; "
                   "select them with grade<k>() or project<Mask>() first");

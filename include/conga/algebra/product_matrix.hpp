@@ -58,8 +58,7 @@ template <ProductKind Kind, Mask In, Mask Out, class T, Mask MA>
   Eigen::Matrix<T, mask_size(Out), mask_size(In)> L;
   L.setZero();
   [&]<std::size_t... I>(std::index_sequence<I...>) {
-    ((L(Table::terms[I].k,
-        detail::storage_index_of_nth(In, Table::used_b, Table::terms[I].j)) +=
+    ((L(Table::terms[I].k, detail::storage_index_of_nth(In, Table::used_b, Table::terms[I].j)) +=
       T(Table::terms[I].coef) * used.c[static_cast<std::size_t>(Table::terms[I].i)]),
      ...);
   }
@@ -80,8 +79,7 @@ template <ProductKind Kind, Mask In, Mask Out, class T, Mask MB>
   Eigen::Matrix<T, mask_size(Out), mask_size(In)> R;
   R.setZero();
   [&]<std::size_t... I>(std::index_sequence<I...>) {
-    ((R(Table::terms[I].k,
-        detail::storage_index_of_nth(In, Table::used_a, Table::terms[I].i)) +=
+    ((R(Table::terms[I].k, detail::storage_index_of_nth(In, Table::used_a, Table::terms[I].i)) +=
       T(Table::terms[I].coef) * used.c[static_cast<std::size_t>(Table::terms[I].j)]),
      ...);
   }

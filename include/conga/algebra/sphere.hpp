@@ -9,7 +9,9 @@
 namespace conga {
 
 template <class T>
-[[nodiscard]] constexpr Sphere<T> sphere(const Point<T>& a, const Point<T>& b, const Point<T>& c,
+[[nodiscard]] constexpr Sphere<T> sphere(const Point<T>& a,
+                                         const Point<T>& b,
+                                         const Point<T>& c,
                                          const Point<T>& d) {
   return a ^ b ^ c ^ d;
 }

@@ -31,27 +31,43 @@ inline constexpr Mask motor = rotor | translation_bivector | bit(e123inf);
 inline constexpr Mask all = ~Mask{0};
 }  // namespace masks
 
-template <class T> using Scalar = Multivector<T, masks::scalar>;
-template <class T> using Vector = Multivector<T, masks::vector>;
+template <class T>
+using Scalar = Multivector<T, masks::scalar>;
+template <class T>
+using Vector = Multivector<T, masks::vector>;
 /// Conformal point X = x + ½|x|² e∞ + e0 (and, with the same blades, a dual sphere).
-template <class T> using Point = Multivector<T, masks::point>;
-template <class T> using DualSphere = Multivector<T, masks::point>;
+template <class T>
+using Point = Multivector<T, masks::point>;
+template <class T>
+using DualSphere = Multivector<T, masks::point>;
 /// n + d e∞: the plane n·x = d in inner-product form.
-template <class T> using DualPlane = Multivector<T, masks::dual_plane>;
-template <class T> using PointPair = Multivector<T, masks::point_pair>;
-template <class T> using FlatPoint = Multivector<T, masks::flat_point>;
-template <class T> using Circle = Multivector<T, masks::circle>;
-template <class T> using Line = Multivector<T, masks::line>;
-template <class T> using Sphere = Multivector<T, masks::sphere>;
-template <class T> using Plane = Multivector<T, masks::plane>;
-template <class T> using Rotor = Multivector<T, masks::rotor>;
-template <class T> using Translator = Multivector<T, masks::translator>;
+template <class T>
+using DualPlane = Multivector<T, masks::dual_plane>;
+template <class T>
+using PointPair = Multivector<T, masks::point_pair>;
+template <class T>
+using FlatPoint = Multivector<T, masks::flat_point>;
+template <class T>
+using Circle = Multivector<T, masks::circle>;
+template <class T>
+using Line = Multivector<T, masks::line>;
+template <class T>
+using Sphere = Multivector<T, masks::sphere>;
+template <class T>
+using Plane = Multivector<T, masks::plane>;
+template <class T>
+using Rotor = Multivector<T, masks::rotor>;
+template <class T>
+using Translator = Multivector<T, masks::translator>;
 /// Motor: coefficients {1, e23, e31, e12, e1∞, e2∞, e3∞, e123∞}, in this order.
-template <class T> using Motor = Multivector<T, masks::motor>;
+template <class T>
+using Motor = Multivector<T, masks::motor>;
 /// Generator of a motor (M = exp(B)): coefficients {e23, e31, e12, e1∞, e2∞, e3∞}.
-template <class T> using MotorBivector = Multivector<T, masks::motor_bivector>;
+template <class T>
+using MotorBivector = Multivector<T, masks::motor_bivector>;
 /// A general multivector with all 32 blades.
-template <class T> using Dense = Multivector<T, masks::all>;
+template <class T>
+using Dense = Multivector<T, masks::all>;
 
 /// e0 (origin) and e∞ (infinity) as typed constants.
 template <class T>

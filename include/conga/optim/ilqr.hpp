@@ -234,7 +234,8 @@ class IlqrSolver {
   }
   // Out of line and built by appending: g++ 12's -Warray-bounds misfires on an inlined
   // "literal" + std::string chain here.
-  [[noreturn, gnu::noinline, gnu::cold]] static void node_out_of_range(int k, std::size_t count,
+  [[noreturn, gnu::noinline, gnu::cold]] static void node_out_of_range(int k,
+                                                                       std::size_t count,
                                                                        const char* where) {
     std::string message = "conga::optim::IlqrSolver::";
     message += where;
@@ -257,8 +258,12 @@ class IlqrSolver {
   /// Writes √wᵢ rᵢ (and, with derivatives, √wᵢ Jᵢ) of the terms active at node k, evaluated at
   /// v, one below the other into r / J. Returns the rows written, or −1 if a term refused.
   template <int N>
-  static Eigen::Index stack_terms(const std::vector<OcpTerm<N>>& terms, int k, const Vector<N>& v,
-                                  bool derivatives, Eigen::VectorXd& r, StackedJacobian<N>& J) {
+  static Eigen::Index stack_terms(const std::vector<OcpTerm<N>>& terms,
+                                  int k,
+                                  const Vector<N>& v,
+                                  bool derivatives,
+                                  Eigen::VectorXd& r,
+                                  StackedJacobian<N>& J) {
     const auto node = static_cast<std::size_t>(k);
     Eigen::Index row = 0;
     for (const auto& term : terms) {
@@ -284,8 +289,13 @@ class IlqrSolver {
   /// Cost of node k at (x, u) (u ignored at the terminal node), with the augmented-Lagrangian
   /// terms when `augmented`; if `derivatives`, also lx_[k], lxx_[k] (the control part is
   /// diag(R), added in the backward pass). False if a term refused or is not finite.
-  bool node_cost(const Model& model, int k, const State& x, const Control* u, bool derivatives,
-                 double& cost, double* plain_cost);
+  bool node_cost(const Model& model,
+                 int k,
+                 const State& x,
+                 const Control* u,
+                 bool derivatives,
+                 double& cost,
+                 double* plain_cost);
 
   /// Rolls out u = ū + αk + K(x − x̄) from x₀ into x_trial_/u_trial_; the merit into `cost`.
   bool rollout(const Model& model, const State& x0, double alpha, double& cost, double& plain);
@@ -323,7 +333,8 @@ class IlqrSolver {
     mu_ = std::max(options_.min_regularization, mu_ * delta_);
   }
   void decrease_regularization() {
-    delta_ = std::min(1.0 / options_.regularization_factor, delta_ / options_.regularization_factor);
+    delta_ =
+        std::min(1.0 / options_.regularization_factor, delta_ / options_.regularization_factor);
     mu_ *= delta_;
     if (mu_ < options_.min_regularization) mu_ = 0.0;
   }
@@ -359,8 +370,12 @@ class IlqrSolver {
 // ---- implementation ---------------------------------------------------------------------------
 
 template <int NQ, int NX, int NU>
-bool IlqrSolver<NQ, NX, NU>::node_cost(const Model& model, int k, const State& x,
-                                       const Control* u, bool derivatives, double& cost,
+bool IlqrSolver<NQ, NX, NU>::node_cost(const Model& model,
+                                       int k,
+                                       const State& x,
+                                       const Control* u,
+                                       bool derivatives,
+                                       double& cost,
                                        double* plain_cost) {
   const auto node = static_cast<std::size_t>(k);
   State* lx = derivatives ? &lx_[node] : nullptr;
@@ -373,7 +388,8 @@ bool IlqrSolver<NQ, NX, NU>::node_cost(const Model& model, int k, const State& x
   q_ = x.head(nq_);
   // Configuration terms, then state terms, each stacked with √w so that one rank update gives
   // JᵀWJ (the lower triangle only: half the work; a non-finite entry of J shows on its diagonal).
-  const Eigen::Index rows_q = stack_terms(model.configuration_terms(), k, q_, derivatives, rq_, Jq_);
+  const Eigen::Index rows_q =
+      stack_terms(model.configuration_terms(), k, q_, derivatives, rq_, Jq_);
   if (rows_q < 0) return false;
   if (rows_q > 0) {
     const auto r = rq_.head(rows_q);
@@ -382,7 +398,8 @@ bool IlqrSolver<NQ, NX, NU>::node_cost(const Model& model, int k, const State& x
     if (derivatives) {
       const auto J = Jq_.topRows(rows_q);
       lx->head(nq_).noalias() += J.transpose() * r;
-      lxx->topLeftCorner(nq_, nq_).template selfadjointView<Eigen::Lower>().rankUpdate(J.transpose());
+      lxx->topLeftCorner(nq_, nq_).template selfadjointView<Eigen::Lower>().rankUpdate(
+          J.transpose());
       if (!lxx->diagonal().head(nq_).allFinite()) return false;
     }
   }
@@ -494,8 +511,8 @@ bool IlqrSolver<NQ, NX, NU>::node_cost(const Model& model, int k, const State& x
 }
 
 template <int NQ, int NX, int NU>
-bool IlqrSolver<NQ, NX, NU>::rollout(const Model& model, const State& x0, double alpha,
-                                     double& cost, double& plain) {
+bool IlqrSolver<NQ, NX, NU>::rollout(
+    const Model& model, const State& x0, double alpha, double& cost, double& plain) {
   cost = 0.0;
   plain = 0.0;
   x_trial_[0] = x0;

@@ -11,11 +11,11 @@ namespace conga::optim {
 
 /// Why the iLQR solver stopped.
 enum class IlqrStatus {
-  converged,  ///< projected gradient ≤ gradient_tolerance and constraints met (a KKT point)
-  max_iterations,     ///< the iteration budget ran out first (the normal end of an MPC tick)
-  stalled,            ///< no step decreases the cost any more (regularisation at its maximum)
-  infeasible,         ///< the penalty reached max_penalty with constraints still violated
-  bad_input,          ///< invalid options, x0, warm start or model; nothing was evaluated
+  converged,       ///< projected gradient ≤ gradient_tolerance and constraints met (a KKT point)
+  max_iterations,  ///< the iteration budget ran out first (the normal end of an MPC tick)
+  stalled,         ///< no step decreases the cost any more (regularisation at its maximum)
+  infeasible,      ///< the penalty reached max_penalty with constraints still violated
+  bad_input,       ///< invalid options, x0, warm start or model; nothing was evaluated
   numerical_failure,  ///< a term or the dynamics refused or gave NaN/Inf along the start
                       ///< roll-out; the warm start is returned unchanged
 };
@@ -48,7 +48,7 @@ struct IlqrSummary {
   std::string_view message = "not solved";  ///< a string literal: which test ended the solve
   int iterations = 0;                       ///< backward passes that produced a step
   int accepted_steps = 0;
-  int outer_iterations = 0;  ///< augmented-Lagrangian rounds (0 without constraints)
+  int outer_iterations = 0;   ///< augmented-Lagrangian rounds (0 without constraints)
   int backward_failures = 0;  ///< backward passes refused (Q_uu not positive definite)
   double initial_cost = std::numeric_limits<double>::quiet_NaN();
   /// Cost of eq. 26 at the returned trajectory (without the augmented-Lagrangian terms).

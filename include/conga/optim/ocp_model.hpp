@@ -15,9 +15,10 @@
 /// term may also take the node index first, `bool f(int node, q, value, J)`, for references that
 /// move along the horizon. State terms sⱼ(x) take the whole state. The diagonal state
 /// regularisation ½σₖ Σₘ dₘ(xₘ − x̂ₘ)² (set_state_regularization) is the cheap form of a state
-/// term with an identity Jacobian: the solver adds its derivatives in O(n_x). Each term has a weight per
-/// node (0 switches it off there). All terms of one node are evaluated one after the other at the
-/// same q, so CDTS residuals that share a DualArmWorkspace compute the kinematics once per node.
+/// term with an identity Jacobian: the solver adds its derivatives in O(n_x). Each term has a
+/// weight per node (0 switches it off there). All terms of one node are evaluated one after the
+/// other at the same q, so CDTS residuals that share a DualArmWorkspace compute the kinematics once
+/// per node.
 ///
 /// The model is read-only during a solve; the solver keeps all scratch (IlqrSolver). A model is
 /// safe to share between threads only if its terms are: CDTS residuals built on one shared
@@ -44,7 +45,7 @@ namespace conga::optim {
 
 /// How the double integrator q̈ = u is discretised over one step Δt.
 enum class Discretization {
-  exact,                ///< q' = q + Δt q̇ + ½Δt² u,  q̇' = q̇ + Δt u (u constant over the step)
+  exact,  ///< q' = q + Δt q̇ + ½Δt² u,  q̇' = q̇ + Δt u (u constant over the step)
   semi_implicit_euler,  ///< q̇' = q̇ + Δt u, q' = q + Δt q̇' (Crocoddyl's IntegratedActionModelEuler)
 };
 
@@ -143,7 +144,7 @@ class OcpModel {
   }
   /// The same, rows taken from the residual (CDTS residuals know theirs).
   template <class R>
-    requires requires(const R& r) { r.rows(); }
+  requires requires(const R& r) { r.rows(); }
   int add_configuration_residual(R residual, NodeWeights weights = {}, std::string name = {}) {
     const int rows = residual.rows();
     return add_configuration_residual(rows, std::move(residual), weights, std::move(name));
@@ -164,7 +165,8 @@ class OcpModel {
   /// derivatives directly (lₓ += σ d∘(x − x̂), diag(lₓₓ) += σ d) without a Jacobian. A second
   /// call replaces the first. Throws std::invalid_argument on a wrong size, a non-finite entry or
   /// a negative weight or scale.
-  void set_state_regularization(const State& reference, const State& weights,
+  void set_state_regularization(const State& reference,
+                                const State& weights,
                                 NodeWeights scale = {}) {
     const char* who = "conga::optim::OcpModel::set_state_regularization: ";
     if (reference.size() != nx_ || weights.size() != nx_)
@@ -172,8 +174,7 @@ class OcpModel {
     if (!reference.allFinite())
       throw std::invalid_argument(std::string(who) + "the reference is not finite");
     if (!weights.allFinite() || (weights.array() < 0.0).any())
-      throw std::invalid_argument(std::string(who) +
-                                  "the weights must be non-negative and finite");
+      throw std::invalid_argument(std::string(who) + "the weights must be non-negative and finite");
     const auto bad = [](double w) { return !(w >= 0.0) || !std::isfinite(w); };
     if (bad(scale.running) || bad(scale.terminal))
       throw std::invalid_argument(std::string(who) + "the scale must be non-negative and finite");
@@ -204,14 +205,11 @@ class OcpModel {
   /// Equality constraint c(q) = 0 at the running nodes 1 … N−1 (if `running`) and at the
   /// terminal node (if `terminal`); node 0 is fixed by x₀ and never constrained.
   template <class F>
-  int add_configuration_constraint(int rows,
-                                   F&& f,
-                                   bool running = true,
-                                   bool terminal = true,
-                                   std::string name = {}) {
-    constraint_terms_.push_back(make_term<NQ>(rows, std::forward<F>(f),
-                                              NodeWeights{running ? 1.0 : 0.0, terminal ? 1.0 : 0.0},
-                                              std::move(name), "constraint"));
+  int add_configuration_constraint(
+      int rows, F&& f, bool running = true, bool terminal = true, std::string name = {}) {
+    constraint_terms_.push_back(make_term<NQ>(
+        rows, std::forward<F>(f), NodeWeights{running ? 1.0 : 0.0, terminal ? 1.0 : 0.0},
+        std::move(name), "constraint"));
     constraint_terms_.back().weights[0] = 0.0;
     return static_cast<int>(constraint_terms_.size()) - 1;
   }
@@ -251,9 +249,7 @@ class OcpModel {
     return constraint_terms_;
   }
   [[nodiscard]] const Control& control_weight() const noexcept { return control_weight_; }
-  [[nodiscard]] bool has_state_regularization() const noexcept {
-    return has_state_regularization_;
-  }
+  [[nodiscard]] bool has_state_regularization() const noexcept { return has_state_regularization_; }
   /// x̂, d and σₖ (one per node 0 … N) of the state regularisation (meaningful if set).
   [[nodiscard]] const State& state_reference() const noexcept { return state_reference_; }
   [[nodiscard]] const State& state_regularization_weights() const noexcept {
@@ -273,7 +269,10 @@ class OcpModel {
   }
 
   /// x' = f(x, u) with its Jacobians on request (the double integrator's are its constant A, B).
-  bool step(const State& x, const Control& u, State& next, StateMatrix<NX, NU>* f_x,
+  bool step(const State& x,
+            const Control& u,
+            State& next,
+            StateMatrix<NX, NU>* f_x,
             InputMatrix<NX, NU>* f_u) const {
     if (!has_double_integrator_) return dynamics_(x, u, next, f_x, f_u);
     const double h = double_integrator_.dt, b = double_integrator_.position_gain();
@@ -328,15 +327,16 @@ class OcpModel {
     if (nq <= 0 || nx < nq || nu <= 0)
       throw std::invalid_argument("conga::optim::OcpModel: sizes must be positive with n_x ≥ n_q");
     if (!fixed(NQ, nq) || !fixed(NX, nx) || !fixed(NU, nu))
-      throw std::invalid_argument("conga::optim::OcpModel: sizes differ from the compile-time ones");
+      throw std::invalid_argument(
+          "conga::optim::OcpModel: sizes differ from the compile-time ones");
     if (horizon < 0)
       throw std::invalid_argument("conga::optim::OcpModel: the horizon must not be negative");
     control_weight_ = Control::Zero(nu);
   }
 
   template <int N, class F>
-  OcpTerm<N> make_term(int rows, F&& f, NodeWeights weights, std::string name,
-                       const char* what) const {
+  OcpTerm<N> make_term(
+      int rows, F&& f, NodeWeights weights, std::string name, const char* what) const {
     using Fn = std::decay_t<F>;
     const std::string who = std::string("conga::optim::OcpModel: ") + what +
                             (name.empty() ? std::string() : " '" + name + "'");
@@ -383,8 +383,8 @@ class OcpModel {
   }
 
   template <int N>
-  void set_weight(std::vector<OcpTerm<N>>& terms, int term, int node, double weight,
-                  const char* where) {
+  void set_weight(
+      std::vector<OcpTerm<N>>& terms, int term, int node, double weight, const char* where) {
     if (term < 0 || term >= static_cast<int>(terms.size()) || node < 0 || node > horizon_)
       throw std::out_of_range(std::string("conga::optim::OcpModel::") + where +
                               ": term or node index out of range");

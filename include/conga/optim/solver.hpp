@@ -618,8 +618,8 @@ Summary solve(const Problem<N>& problem, Vector<N>& q, const Options& options = 
 // The solver for the common sizes (one arm of 6 or 7 joints, two arms of 12, 13 or 14, run-time
 // sized) is compiled once in conga::precompiled (src/precompiled/solver.cpp): a program linking it
 // does not instantiate Solver<N>::solve, about a fifth of a dual-arm program's compile time.
-#define CONGA_OPTIM_SOLVER_INSTANCE(N)                                                        \
-  extern template class Solver<N>;                                                           \
+#define CONGA_OPTIM_SOLVER_INSTANCE(N) \
+  extern template class Solver<N>;     \
   extern template Summary solve<N>(const Problem<N>&, Vector<N>&, const Options&);
 CONGA_OPTIM_SOLVER_INSTANCE(6)
 CONGA_OPTIM_SOLVER_INSTANCE(7)

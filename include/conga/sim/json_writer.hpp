@@ -142,8 +142,7 @@ class JsonWriter {
       return;
     }
     if (stack_.empty()) {
-      if (!out_.empty())
-        throw std::logic_error("conga::sim::JsonWriter: a second top-level value");
+      if (!out_.empty()) throw std::logic_error("conga::sim::JsonWriter: a second top-level value");
       return;
     }
     if (stack_.back().bracket == '{')

@@ -36,26 +36,26 @@ namespace conga::sim {
 
 struct PlateBalanceParameters {
   // ---- MPC (eq. 26) -------------------------------------------------------------------------
-  int horizon = 10;              ///< running nodes
-  double dt = 0.01;              ///< MPC node spacing and tick period [s]
-  int iterations_per_tick = 2;   ///< iLQR iterations per tick, warm-started
-  double weight_grasp_line = 100.0;     ///< eq. 24
-  double weight_level = 2000.0;         ///< eq. 25 (L = z axis)
+  int horizon = 10;                  ///< running nodes
+  double dt = 0.01;                  ///< MPC node spacing and tick period [s]
+  int iterations_per_tick = 2;       ///< iLQR iterations per tick, warm-started
+  double weight_grasp_line = 100.0;  ///< eq. 24
+  double weight_level = 2000.0;      ///< eq. 25 (L = z axis)
   /// Relative motor at its start value. It must dominate the tracking terms: the MPC's model has
   /// no grasp, and a relative motion it trades for level or height is an internal strain of the
   /// stiff grasp that feeds back into both arms. At 1e3 the loop went unstable during the lift
   /// with the plant's default grasp (tilt ×3 every 0.25 s); at 1e4 the hold is level to 0.001°.
   double weight_relative = 1e4;
-  double weight_position = 500.0;       ///< absolute position vs the lift reference
-  double weight_stay_close = 1.0;       ///< q − q(tick): move as little as possible
-  double weight_posture = 0.1;          ///< q − q_start: keeps the redundant arms' posture
-  double weight_velocity = 0.05;        ///< running nodes
+  double weight_position = 500.0;  ///< absolute position vs the lift reference
+  double weight_stay_close = 1.0;  ///< q − q(tick): move as little as possible
+  double weight_posture = 0.1;     ///< q − q_start: keeps the redundant arms' posture
+  double weight_velocity = 0.05;   ///< running nodes
   double weight_terminal_velocity = 1.0;
-  double control_weight = 1e-4;         ///< R = control_weight · I
+  double control_weight = 1e-4;  ///< R = control_weight · I
   // ---- lift ---------------------------------------------------------------------------------
-  double lift_height = 0.20;    ///< [m]
-  double lift_start = 0.0;      ///< [s]
-  double lift_duration = 2.0;   ///< [s], minimum-jerk profile
+  double lift_height = 0.20;   ///< [m]
+  double lift_start = 0.0;     ///< [s]
+  double lift_duration = 2.0;  ///< [s], minimum-jerk profile
   // ---- inverse dynamics at 1 kHz ------------------------------------------------------------
   double position_gain = 400.0;  ///< K_p [1/s²]
   double velocity_gain = 40.0;   ///< K_d [1/s]

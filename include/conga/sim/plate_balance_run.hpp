@@ -26,12 +26,12 @@
 namespace conga::sim {
 
 struct PlateBalanceSettings {
-  double duration = 6.0;              ///< simulated seconds
-  std::optional<Disturbance> push;    ///< none: an undisturbed run
+  double duration = 6.0;            ///< simulated seconds
+  std::optional<Disturbance> push;  ///< none: an undisturbed run
   /// Further disturbances (a soak's random pushes), applied but not measured as "the push".
   std::vector<Disturbance> other_disturbances;
-  double settle = 0.5;                ///< after the lift, before "hold" counts [s]
-  double recovery = 1.0;              ///< after the push, still counted as "push" [s]
+  double settle = 0.5;    ///< after the lift, before "hold" counts [s]
+  double recovery = 1.0;  ///< after the push, still counted as "push" [s]
   /// Stop (status not ok) when the tilt exceeds this [deg]: the plate is as good as dropped.
   double abort_tilt_deg = 45.0;
 };
@@ -53,10 +53,10 @@ struct PlateBalanceMetrics {
   double tilt_1s_after_push_deg = 0.0;  ///< at push end + recovery (NaN without a push)
   double hold_max_grasp_error_m = 0.0;
   double hold_max_grasp_error_rad = 0.0;
-  double lift_height_m = 0.0;        ///< plate height at the end of settling − at the start
-  double final_height_m = 0.0;       ///< plate height at the end − at the start
-  double hold_drift_m = 0.0;         ///< largest plate displacement during hold vs its position
-                                     ///< when hold began (without a push: the drift)
+  double lift_height_m = 0.0;   ///< plate height at the end of settling − at the start
+  double final_height_m = 0.0;  ///< plate height at the end − at the start
+  double hold_drift_m = 0.0;    ///< largest plate displacement during hold vs its position
+                                ///< when hold began (without a push: the drift)
   /// The other arm's largest joint motion during the push phase [rad] (it adapts).
   double other_arm_motion_rad = 0.0;
   long torque_limit_violations = 0;  ///< steps in which a commanded torque was saturated
@@ -202,7 +202,8 @@ inline PlateBalanceRun run_plate_balance(
   m.mpc_failed_ticks = controller.failed_ticks();
   run.timing.wall_seconds = wall;
   run.timing.realtime_factor = wall > 0.0 ? run.simulated_seconds / wall : 0.0;
-  run.timing.mpc_mean_solve_ms = m.mpc_ticks > 0 ? solve_sum / static_cast<double>(m.mpc_ticks) : 0.0;
+  run.timing.mpc_mean_solve_ms =
+      m.mpc_ticks > 0 ? solve_sum / static_cast<double>(m.mpc_ticks) : 0.0;
   return run;
 }
 

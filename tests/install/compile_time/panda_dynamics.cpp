@@ -14,7 +14,6 @@ int main() {
   // Holding torques on a moving arm: the acceleration is what the velocity terms cause.
   const Eigen::Matrix<double, 7, 1> qdd =
       conga::dynamics::forward_dynamics(model, data, q, qd, gravity);
-  std::printf("panda_dynamics: |g| = %.6f N m, |qdd| = %.6f rad/s^2\n", gravity.norm(),
-              qdd.norm());
+  std::printf("panda_dynamics: |g| = %.6f N m, |qdd| = %.6f rad/s^2\n", gravity.norm(), qdd.norm());
   return gravity.allFinite() && qdd.allFinite() && qdd.norm() > 0.0 ? 0 : 1;
 }
