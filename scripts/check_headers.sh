@@ -27,7 +27,9 @@ check_one() {
 export -f check_one
 
 mkdir -p build
-headers=$(git ls-files 'include/conga/*.hpp' 'include/conga/**/*.hpp')
+# impl/ and detail/ hold internals that their owning header includes at a fixed point (e.g.
+# kinematics/impl/chain_impl.hpp at the end of chain.hpp); they are not included on their own.
+headers=$(git ls-files 'include/conga/*.hpp' 'include/conga/**/*.hpp' | grep -v -e '/impl/' -e '/detail/')
 # conga/optim/ceres.hpp needs Ceres' headers (Debian: libceres-dev), as its component does.
 if [[ ! -f /usr/include/ceres/ceres.h ]]; then
   headers=$(grep -v '^include/conga/optim/ceres.hpp$' <<<"$headers")
