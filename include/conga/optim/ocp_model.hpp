@@ -334,12 +334,24 @@ class OcpModel {
     control_weight_ = Control::Zero(nu);
   }
 
+  // Out of line and built by appending: g++ 12's -Warray-bounds misfires on an inlined
+  // "literal" + std::string chain here (as in IlqrSolver::node_out_of_range).
+  [[gnu::noinline]] static std::string term_label(const char* what, const std::string& name) {
+    std::string who = "conga::optim::OcpModel: ";
+    who += what;
+    if (!name.empty()) {
+      who += " '";
+      who += name;
+      who += "'";
+    }
+    return who;
+  }
+
   template <int N, class F>
   OcpTerm<N> make_term(
       int rows, F&& f, NodeWeights weights, std::string name, const char* what) const {
     using Fn = std::decay_t<F>;
-    const std::string who = std::string("conga::optim::OcpModel: ") + what +
-                            (name.empty() ? std::string() : " '" + name + "'");
+    const std::string who = term_label(what, name);
     if (rows <= 0) throw std::invalid_argument(who + ": rows must be positive");
     const auto bad = [](double w) { return !(w >= 0.0) || !std::isfinite(w); };
     if (bad(weights.running) || bad(weights.terminal))
