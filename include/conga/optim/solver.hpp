@@ -614,20 +614,19 @@ Summary solve(const Problem<N>& problem, Vector<N>& q, const Options& options = 
   return solver.solve(problem, q);
 }
 
+// The sizes conga::precompiled compiles the solver for (one arm of 6 or 7 joints, two arms of 12,
+// 13 or 14, run-time sized): one list for the declarations below and the explicit
+// instantiations in src/precompiled/solver.cpp.
+#define CONGA_OPTIM_PRECOMPILED_SIZES(X) X(6) X(7) X(12) X(13) X(14) X(Eigen::Dynamic)
+
 #if defined(CONGA_PRECOMPILED)
-// The solver for the common sizes (one arm of 6 or 7 joints, two arms of 12, 13 or 14, run-time
-// sized) is compiled once in conga::precompiled (src/precompiled/solver.cpp): a program linking it
-// does not instantiate Solver<N>::solve, about a fifth of a dual-arm program's compile time.
-#define CONGA_OPTIM_SOLVER_INSTANCE(N) \
-  extern template class Solver<N>;     \
+// A program linking conga::precompiled does not instantiate Solver<N>::solve for those sizes,
+// about a fifth of a dual-arm program's compile time.
+#define CONGA_OPTIM_EXTERN_SOLVER(N) \
+  extern template class Solver<N>;   \
   extern template Summary solve<N>(const Problem<N>&, Vector<N>&, const Options&);
-CONGA_OPTIM_SOLVER_INSTANCE(6)
-CONGA_OPTIM_SOLVER_INSTANCE(7)
-CONGA_OPTIM_SOLVER_INSTANCE(12)
-CONGA_OPTIM_SOLVER_INSTANCE(13)
-CONGA_OPTIM_SOLVER_INSTANCE(14)
-CONGA_OPTIM_SOLVER_INSTANCE(Eigen::Dynamic)
-#undef CONGA_OPTIM_SOLVER_INSTANCE
+CONGA_OPTIM_PRECOMPILED_SIZES(CONGA_OPTIM_EXTERN_SOLVER)
+#undef CONGA_OPTIM_EXTERN_SOLVER
 #endif
 
 }  // namespace conga::optim
