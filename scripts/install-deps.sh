@@ -37,6 +37,8 @@ packages=(
   libclang-rt-14-dev # clang's sanitizer runtimes (ASan, UBSan, TSan); only recommended by clang
   clang-format      # CI's format check against .clang-format
   valgrind          # CI runs the cdts and optim tests under memcheck once
+  python3-venv      # the venv of the Python package's build and tests (scripts/test_python.sh)
+  python3-dev       # Python.h for the extension module conga._core
 )
 
 missing=()

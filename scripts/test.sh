@@ -26,3 +26,4 @@ cmake --preset "$preset"
 cmake --build --preset "$preset" --parallel "$jobs"
 # The test presets refuse to pass when no test exists (noTestsAction: error).
 ctest --preset "$preset" --output-on-failure --parallel "$jobs"
+bash scripts/test_python.sh "$preset"  # the Python package: build once, pytest (skipped under sanitizers)

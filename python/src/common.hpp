@@ -1,0 +1,149 @@
+#pragma once
+/// What the binding translation units share: the Python-side wrappers of conga's templates
+/// (a chain of 7, 6 or any number of joints behind one Python class, the dual-arm workspace of
+/// the precompiled sizes), NumPy argument checks with clear messages, and array helpers.
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include <nanobind/eigen/dense.h>
+#include <nanobind/nanobind.h>
+#include <nanobind/ndarray.h>
+#include <Eigen/Core>
+
+#include "conga/algebra.hpp"
+#include "conga/cdts/dual_arm.hpp"
+#include "conga/cdts/residual.hpp"
+#include "conga/kinematics/chain.hpp"
+
+namespace conga::python {
+
+namespace nb = nanobind;
+
+/// A chain with the joint count fixed at compile time where conga has a fast path (the Panda's 7,
+/// a 6-joint arm) and run-time sized otherwise.
+using AnyChain = std::variant<Chain<double, 7>, Chain<double, 6>, Chain<double, Eigen::Dynamic>>;
+
+/// The Python class `Chain`.
+struct PyChain {
+  AnyChain chain;
+};
+
+/// Builds the best-fitting AnyChain for a run-time sized chain.
+PyChain make_py_chain(const Chain<double, Eigen::Dynamic>& chain);
+
+/// The dual-arm workspaces compiled into conga::precompiled: 7 + 7, 6 + 6 and 7 + 6 joints.
+using Workspace77 = cdts::DualArmWorkspace<double, 7, 7>;
+using Workspace66 = cdts::DualArmWorkspace<double, 6, 6>;
+using Workspace76 = cdts::DualArmWorkspace<double, 7, 6>;
+using AnyWorkspace = std::variant<std::shared_ptr<Workspace77>,
+                                  std::shared_ptr<Workspace66>,
+                                  std::shared_ptr<Workspace76>>;
+
+/// The Python class `DualArmWorkspace` (shared with the residuals built on it).
+struct PyWorkspace {
+  AnyWorkspace workspace;
+};
+
+/// A type-erased residual (CDTS residual or joint-change term) over the whole stacked q, as the
+/// Python class `Residual`: `evaluate(q, value, J)` with J possibly null, returns false outside
+/// the term's domain.
+struct PyResidual {
+  using Ref = Eigen::Ref<Eigen::MatrixXd>;
+  std::string kind;
+  int rows = 0;
+  int dof = 0;
+  std::function<bool(const Eigen::VectorXd&, Eigen::Ref<Eigen::VectorXd>, Ref*)> evaluate;
+};
+
+/// Read-only 1-D float64 vector argument (type caster below): a contiguous float64 array is
+/// read in place; other dtypes, strided arrays, lists and tuples are converted once.
+struct VectorArg : Eigen::Map<const Eigen::VectorXd> {
+  using Base = Eigen::Map<const Eigen::VectorXd>;
+  VectorArg() : Base(nullptr, 0) {}
+  using Array = nb::ndarray<const double, nb::ndim<1>, nb::c_contig, nb::device::cpu>;
+  explicit VectorArg(const Array& a)
+      : Base(a.data(), static_cast<Eigen::Index>(a.shape(0))), keep_alive(a) {}
+  Array keep_alive;  ///< the array the data belongs to (a converted copy is owned here)
+};
+
+/// Throws std::invalid_argument (Python ValueError) unless v has `size` entries.
+void check_size(const VectorArg& v, Eigen::Index size, const char* what);
+
+/// A read-only (rows, cols) float64 C-contiguous array given to a batch call. Anything else
+/// (other dtype, other shape, strided) is refused with a TypeError/ValueError naming `what`:
+/// batch calls never convert or copy silently.
+using BatchArray = nb::ndarray<nb::ro, nb::device::cpu>;
+const double* checked_batch(const BatchArray& a, Eigen::Index cols, const char* what);
+/// Like checked_batch with rows fixed as well (rows < 0: any).
+const double* checked_batch(const BatchArray& a,
+                            Eigen::Index rows,
+                            Eigen::Index cols,
+                            const char* what);
+
+/// A new NumPy float64 array of the given shape, owning its zero-initialised buffer.
+using OutArray = nb::ndarray<nb::numpy, double>;
+struct OutBuffer {
+  double* data = nullptr;
+  OutArray array;
+};
+OutBuffer new_array(std::initializer_list<std::size_t> shape);
+
+/// Runs body(begin, end) over [0, n) split into `threads` contiguous parts (0: one per core),
+/// without the GIL. Exceptions from any part are rethrown after all parts have ended.
+void parallel_for(std::size_t n,
+                  int threads,
+                  const std::function<void(std::size_t, std::size_t)>& body);
+
+/// A motor from 8 coefficients {1, e23, e31, e12, e1∞, e2∞, e3∞, e123∞}.
+Motor<double> motor_from(const VectorArg& m, const char* what);
+
+/// Eigen views on raw output memory.
+using RowMajorMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+using RowMajorMap = Eigen::Map<RowMajorMatrix>;
+
+// ---- per-area registration (one translation unit each) ---------------------------------------
+void bind_algebra(nb::module_& m);
+void bind_kinematics(nb::module_& m);
+void bind_batch(nb::module_& m);
+void bind_dynamics(nb::module_& m);
+void bind_cdts(nb::module_& m);
+void bind_residuals(nb::module_& m);
+void bind_optim(nb::module_& m);
+
+}  // namespace conga::python
+
+namespace nanobind::detail {
+
+template <>
+struct type_caster<conga::python::VectorArg> {
+  using Array = conga::python::VectorArg::Array;
+  NB_TYPE_CASTER(conga::python::VectorArg, const_name("numpy.ndarray[dtype=float64, shape=(*)]"))
+
+  bool from_python(handle src, uint8_t flags, cleanup_list* cleanup) noexcept {
+    make_caster<Array> array;
+    object keep;
+    if (!array.from_python(src, flags, cleanup)) {
+      // Lists and tuples of numbers: through numpy.asarray, once.
+      if (!(flags & (uint8_t)cast_flags::convert) ||
+          !(PyList_Check(src.ptr()) || PyTuple_Check(src.ptr())))
+        return false;
+      try {
+        keep = module_::import_("numpy").attr("asarray")(src, "float64");
+      } catch (python_error&) {
+        return false;
+      }
+      if (!array.from_python(keep, flags, cleanup)) return false;
+    }
+    value.~Value();
+    new (&value) Value(array.value);
+    return true;
+  }
+  static handle from_cpp(const Value&, rv_policy, cleanup_list*) noexcept { return handle(); }
+};
+
+}  // namespace nanobind::detail

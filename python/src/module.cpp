@@ -1,0 +1,15 @@
+// The extension module conga._core; python/conga/__init__.py re-exports it as `conga`.
+#include "common.hpp"
+
+NB_MODULE(_core, m) {
+  m.doc() =
+      "conga: conformal geometric algebra for robotics and the cooperative dual-task space "
+      "(C++ core, nanobind bindings).";
+  conga::python::bind_algebra(m);
+  conga::python::bind_kinematics(m);
+  conga::python::bind_batch(m);
+  conga::python::bind_dynamics(m);
+  conga::python::bind_cdts(m);
+  conga::python::bind_residuals(m);
+  conga::python::bind_optim(m);
+}

@@ -1,0 +1,405 @@
+// conga::optim in Python: Problem (conga's residuals at C++ speed, Python callables as terms),
+// Options, Summary, Solver; and the Python Residual class with its constructors.
+#include <optional>
+#include <string>
+
+#include <nanobind/stl/pair.h>
+#include <nanobind/stl/string.h>
+#include <nanobind/stl/vector.h>
+
+#include "common.hpp"
+#include "conga/optim/joint_change_residual.hpp"
+#include "conga/optim/problem.hpp"
+#include "conga/optim/solver.hpp"
+#include "residuals.hpp"
+
+namespace conga::python {
+
+namespace {
+
+using DynProblem = optim::Problem<Eigen::Dynamic>;
+using DynSolver = optim::Solver<Eigen::Dynamic>;
+
+/// The Python Problem: the C++ problem, plus what its Python terms need: the first exception a
+/// callable raised (re-raised after the solve; until then every Python term refuses, so the
+/// solver stops quickly and never sees a C++ exception).
+/// What the Python terms of one problem share: their callables (owned here, so that the garbage
+/// collector sees them through Problem's tp_traverse) and the first error one raised.
+struct PythonTerms {
+  std::vector<nb::object> callables;
+  std::optional<nb::python_error> error;
+};
+
+struct PyProblem {
+  explicit PyProblem(int n) : problem(n) {}
+  DynProblem problem;
+  std::shared_ptr<PythonTerms> python = std::make_shared<PythonTerms>();
+
+  void rethrow() {
+    if (python->error.has_value()) {
+      nb::python_error e = std::move(*python->error);
+      python->error.reset();
+      throw e;
+    }
+  }
+};
+
+int problem_traverse(PyObject* self, visitproc visit, void* arg) {
+  Py_VISIT(Py_TYPE(self));
+  if (!nb::inst_ready(self)) return 0;
+  for (const nb::object& f : nb::inst_ptr<PyProblem>(self)->python->callables) Py_VISIT(f.ptr());
+  return 0;
+}
+
+int problem_clear(PyObject* self) {
+  // After this the Python terms refuse to evaluate (their callables are gone).
+  nb::inst_ptr<PyProblem>(self)->python->callables.clear();
+  return 0;
+}
+
+PyType_Slot problem_slots[] = {{Py_tp_traverse, reinterpret_cast<void*>(problem_traverse)},
+                               {Py_tp_clear, reinterpret_cast<void*>(problem_clear)},
+                               {0, nullptr}};
+
+/// A Python callable f(q, want_jacobian) -> r | (r, J) | None as a problem term.
+struct PythonTerm {
+  std::shared_ptr<PythonTerms> terms;
+  std::size_t index;  ///< of the callable in terms->callables
+  int rows;
+  int n;
+  std::string name;
+
+  bool operator()(const Eigen::VectorXd& q,
+                  optim::ValueRef value,
+                  optim::JacobianRef<Eigen::Dynamic>* J) const {
+    if (terms->error.has_value() || index >= terms->callables.size()) return false;
+    nb::gil_scoped_acquire gil;
+    // Records a Python exception for after the solve; the term then refuses.
+    const auto fail = [&](PyObject* type, const std::string& message) {
+      PyErr_SetString(type, ("term '" + name + "': " + message).c_str());
+      terms->error.emplace();
+      return false;
+    };
+    try {
+      nb::object result = terms->callables[index](Eigen::VectorXd(q), J != nullptr);
+      if (result.is_none()) return false;
+      nb::handle r = result;
+      nb::handle jac_object;
+      if (J != nullptr) {
+        if (!nb::isinstance<nb::tuple>(result) || nb::len(result) != 2)
+          return fail(PyExc_TypeError, "with want_jacobian=True the callable must return (r, J)");
+        r = result[0];
+        jac_object = result[1];
+      }
+      Eigen::VectorXd v;
+      if (!nb::try_cast<Eigen::VectorXd>(r, v))
+        return fail(PyExc_TypeError, "r must be a 1-D array of floats");
+      if (v.size() != rows)
+        return fail(PyExc_ValueError, "r has " + std::to_string(v.size()) + " entries, expected " +
+                                          std::to_string(rows));
+      value = v;
+      if (J == nullptr) return v.allFinite();
+      Eigen::MatrixXd jac;
+      if (!nb::try_cast<Eigen::MatrixXd>(jac_object, jac))
+        return fail(PyExc_TypeError, "J must be a 2-D array of floats");
+      if (jac.rows() != rows || jac.cols() != n)
+        return fail(PyExc_ValueError, "J has shape (" + std::to_string(jac.rows()) + ", " +
+                                          std::to_string(jac.cols()) + "), expected (" +
+                                          std::to_string(rows) + ", " + std::to_string(n) + ")");
+      *J = jac;
+      return v.allFinite() && jac.allFinite();
+    } catch (nb::python_error& e) {
+      terms->error.emplace(std::move(e));
+    }
+    return false;
+  }
+};
+
+void check_residual(const PyProblem& p, const PyResidual& r, const char* where) {
+  if (r.dof != p.problem.num_variables())
+    throw std::invalid_argument(std::string(where) + ": the residual is over " +
+                                std::to_string(r.dof) + " joints, the problem has " +
+                                std::to_string(p.problem.num_variables()) + " variables");
+}
+
+/// The term function of a Python Residual (a copy: the problem keeps its own).
+auto term_of(const PyResidual& r) {
+  return [fn = r.evaluate](const Eigen::VectorXd& q, optim::ValueRef value,
+                           optim::JacobianRef<Eigen::Dynamic>* J) { return fn(q, value, J); };
+}
+
+PyResidual residual_on(const PyWorkspace& w, const ResidualRequest& request) {
+  return std::visit(
+      [&](const auto& ptr) {
+        using W = typename std::decay_t<decltype(ptr)>::element_type;
+        if constexpr (std::is_same_v<W, Workspace77>) {
+          return make_residual_77(ptr, request);
+        } else if constexpr (std::is_same_v<W, Workspace66>) {
+          return make_residual_66(ptr, request);
+        } else {
+          return make_residual_76(ptr, request);
+        }
+      },
+      w.workspace);
+}
+
+std::pair<Eigen::VectorXd, Eigen::MatrixXd> evaluate_residual(const PyResidual& r,
+                                                              const VectorArg& q) {
+  check_size(q, r.dof, "Residual.evaluate: q");
+  Eigen::VectorXd value(r.rows);
+  Eigen::MatrixXd J = Eigen::MatrixXd::Zero(r.rows, r.dof);
+  PyResidual::Ref ref(J);
+  const Eigen::VectorXd qv = q;
+  const bool ok = r.evaluate(qv, value, &ref);
+  if (!ok)
+    throw std::domain_error("Residual.evaluate: '" + r.kind +
+                            "' cannot be evaluated at this q (non-finite, or the end effectors "
+                            "closer than its min_separation)");
+  return {value, J};
+}
+
+}  // namespace
+
+void bind_residuals(nb::module_& m) {
+  using K = ResidualRequest::Kind;
+  nb::class_<PyResidual>(m, "Residual", nb::is_weak_referenceable(),
+                         "A residual term over the stacked q of a workspace (value and Jacobian "
+                         "in one call); it shares the workspace's cached kinematics.")
+      .def_ro("kind", &PyResidual::kind)
+      .def_ro("rows", &PyResidual::rows)
+      .def_ro("dof", &PyResidual::dof)
+      .def("evaluate", &evaluate_residual, nb::arg("q"),
+           "(r, J) at q; ValueError where the residual refuses to evaluate.");
+
+  m.def(
+      "cooperative_reaching_residual",
+      [](const PyWorkspace& w, const Dense<double>& target, double min_separation) {
+        ResidualRequest r{K::cooperative_reaching, target, {}, {}};
+        r.value = min_separation;
+        return residual_on(w, r);
+      },
+      nb::arg("workspace"), nb::arg("target"),
+      nb::arg("min_separation") = cdts::kDefaultMinSeparation,
+      "E = X_target ^ X1 ^ X2 (paper eq. 17-18) for a point target.");
+  m.def(
+      "containment_residual",
+      [](const PyWorkspace& w, const Dense<double>& primitive, double min_separation) {
+        ResidualRequest r{K::containment, primitive, {}, {}};
+        r.value = min_separation;
+        return residual_on(w, r);
+      },
+      nb::arg("workspace"), nb::arg("primitive"),
+      nb::arg("min_separation") = cdts::kDefaultMinSeparation,
+      "Both end effectors on a line, circle, plane or sphere (X_d ^ P).");
+  m.def(
+      "primitive_reaching_residual",
+      [](const PyWorkspace& w, cdts::Motion motion, const Dense<double>& target,
+         cdts::Chart chart) {
+        ResidualRequest r{K::primitive_reaching, target, {}, {}};
+        r.motion = motion;
+        r.chart = chart;
+        return residual_on(w, r);
+      },
+      nb::arg("workspace"), nb::arg("motion"), nb::arg("target"),
+      nb::arg("chart") = cdts::Chart::decoupled,
+      "The origin of frame `motion` onto a point, line, circle, plane or sphere.");
+  m.def(
+      "absolute_line_residual",
+      [](const PyWorkspace& w, const Dense<double>& line, cdts::Chart chart) {
+        ResidualRequest r{K::absolute_line, line, {}, {}};
+        r.chart = chart;
+        return residual_on(w, r);
+      },
+      nb::arg("workspace"), nb::arg("line"), nb::arg("chart") = cdts::Chart::decoupled);
+  m.def(
+      "line_alignment_residual",
+      [](const PyWorkspace& w, const Dense<double>& line1, const Dense<double>& line2) {
+        return residual_on(w, ResidualRequest{K::line_alignment, line1, line2, {}});
+      },
+      nb::arg("workspace"), nb::arg("line1"), nb::arg("line2"),
+      "line1 (in end-effector frame 1) aligned with line2 (in frame 2).");
+  m.def(
+      "motor_target_residual",
+      [](const PyWorkspace& w, cdts::Motion motion, const Motor<double>& target,
+         cdts::Chart absolute_chart, cdts::Chart log_chart) {
+        ResidualRequest r{K::motor_target, {}, {}, target};
+        r.motion = motion;
+        r.chart = absolute_chart;
+        r.log_chart = log_chart;
+        return residual_on(w, r);
+      },
+      nb::arg("workspace"), nb::arg("motion"), nb::arg("target"),
+      nb::arg("absolute_chart") = cdts::Chart::decoupled, nb::arg("log_chart") = cdts::Chart::screw,
+      "log(target~ M), 6 rows.");
+  m.def(
+      "distance_residual",
+      [](const PyWorkspace& w, double distance) {
+        ResidualRequest r{K::distance, {}, {}, {}};
+        r.value = distance;
+        return residual_on(w, r);
+      },
+      nb::arg("workspace"), nb::arg("distance"), "|x1 - x2|^2 - d^2 (paper eq. 21).");
+  m.def(
+      "joint_change_residual",
+      [](const VectorArg& q0) {
+        PyResidual out;
+        optim::JointChangeResidual<Eigen::Dynamic> r{Eigen::VectorXd(q0)};
+        out.kind = "joint_change";
+        out.rows = r.rows();
+        out.dof = r.rows();
+        out.evaluate = [r](const Eigen::VectorXd& q, Eigen::Ref<Eigen::VectorXd> v,
+                           PyResidual::Ref* J) { return r(q, v, J); };
+        return out;
+      },
+      nb::arg("q0"), "r = q - q0 (the minimal-change term of eq. 23).");
+}
+
+void bind_optim(nb::module_& m) {
+  nb::enum_<optim::Status>(m, "Status")
+      .value("converged", optim::Status::converged)
+      .value("max_iterations", optim::Status::max_iterations)
+      .value("stalled", optim::Status::stalled)
+      .value("infeasible", optim::Status::infeasible)
+      .value("bad_input", optim::Status::bad_input)
+      .value("numerical_failure", optim::Status::numerical_failure);
+
+  using O = optim::Options;
+  nb::class_<O>(m, "Options", "Settings of the Levenberg-Marquardt / augmented-Lagrangian solver.")
+      .def(nb::init<>())
+      .def_rw("max_iterations", &O::max_iterations)
+      .def_rw("function_tolerance", &O::function_tolerance)
+      .def_rw("gradient_tolerance", &O::gradient_tolerance)
+      .def_rw("parameter_tolerance", &O::parameter_tolerance)
+      .def_rw("constraint_tolerance", &O::constraint_tolerance)
+      .def_rw("initial_damping", &O::initial_damping)
+      .def_rw("damping_increase_factor", &O::damping_increase_factor)
+      .def_rw("damping_decrease_factor", &O::damping_decrease_factor)
+      .def_rw("min_damping", &O::min_damping)
+      .def_rw("max_damping", &O::max_damping)
+      .def_rw("min_diagonal", &O::min_diagonal)
+      .def_rw("max_diagonal", &O::max_diagonal)
+      .def_rw("min_relative_diagonal", &O::min_relative_diagonal)
+      .def_rw("min_relative_decrease", &O::min_relative_decrease)
+      .def_rw("max_invalid_steps", &O::max_invalid_steps)
+      .def_rw("initial_penalty", &O::initial_penalty)
+      .def_rw("penalty_increase_factor", &O::penalty_increase_factor)
+      .def_rw("max_penalty", &O::max_penalty)
+      .def_rw("feasibility_decrease", &O::feasibility_decrease)
+      .def_rw("infeasibility_tolerance", &O::infeasibility_tolerance)
+      .def("is_valid", &O::is_valid);
+
+  using S = optim::Summary;
+  nb::class_<S>(m, "Summary", "What a solve did.")
+      .def_ro("status", &S::status)
+      .def_prop_ro("message", [](const S& s) { return std::string(s.message); })
+      .def_ro("iterations", &S::iterations)
+      .def_ro("accepted_steps", &S::accepted_steps)
+      .def_ro("evaluations", &S::evaluations)
+      .def_ro("initial_cost", &S::initial_cost)
+      .def_ro("final_cost", &S::final_cost)
+      .def_ro("constraint_violation", &S::constraint_violation)
+      .def_ro("gradient_norm", &S::gradient_norm)
+      .def_ro("penalty", &S::penalty)
+      .def_ro("damping", &S::damping)
+      .def_ro("active_bounds", &S::active_bounds)
+      .def_ro("cost_history", &S::cost_history)
+      .def_ro("constraint_history", &S::constraint_history)
+      .def("success", &S::success)
+      .def("brief_report", &S::brief_report)
+      .def("__repr__", [](const S& s) { return "conga.Summary(" + s.brief_report() + ")"; });
+
+  nb::class_<PyProblem>(m, "Problem",
+                        "min 1/2 sum w_i |r_i(q)|^2 s.t. c(q) = 0, lower <= q <= upper.",
+                        nb::type_slots(problem_slots), nb::is_weak_referenceable())
+      .def(nb::init<int>(), nb::arg("num_variables"))
+      .def_prop_ro("num_variables", [](const PyProblem& p) { return p.problem.num_variables(); })
+      .def_prop_ro("num_residual_rows",
+                   [](const PyProblem& p) { return p.problem.num_residual_rows(); })
+      .def_prop_ro("num_constraint_rows",
+                   [](const PyProblem& p) { return p.problem.num_constraint_rows(); })
+      .def(
+          "add_residual",
+          [](PyProblem& p, const PyResidual& r, double weight, const std::string& name) {
+            check_residual(p, r, "Problem.add_residual");
+            return p.problem.add_residual(r.rows, term_of(r), weight, name.empty() ? r.kind : name);
+          },
+          nb::arg("residual"), nb::arg("weight") = 1.0, nb::arg("name") = "",
+          "Adds a conga residual (evaluated in C++, no Python in the loop).")
+      .def(
+          "add_constraint",
+          [](PyProblem& p, const PyResidual& r, const std::string& name) {
+            check_residual(p, r, "Problem.add_constraint");
+            return p.problem.add_constraint(r.rows, term_of(r), name.empty() ? r.kind : name);
+          },
+          nb::arg("residual"), nb::arg("name") = "")
+      .def(
+          "add_python_residual",
+          [](PyProblem& p, int rows, nb::callable f, double weight, const std::string& name) {
+            const int n = p.problem.num_variables();
+            const int index = p.problem.add_residual(
+                rows, PythonTerm{p.python, p.python->callables.size(), rows, n, name}, weight,
+                name);
+            p.python->callables.push_back(nb::borrow(f));
+            return index;
+          },
+          nb::arg("rows"), nb::arg("f"), nb::arg("weight") = 1.0, nb::arg("name") = "python",
+          "Adds f(q, want_jacobian) -> r, or (r, J) when want_jacobian, or None (cannot "
+          "evaluate here). An exception in f ends the solve and is re-raised by solve().")
+      .def(
+          "add_python_constraint",
+          [](PyProblem& p, int rows, nb::callable f, const std::string& name) {
+            const int n = p.problem.num_variables();
+            const int index = p.problem.add_constraint(
+                rows, PythonTerm{p.python, p.python->callables.size(), rows, n, name}, name);
+            p.python->callables.push_back(nb::borrow(f));
+            return index;
+          },
+          nb::arg("rows"), nb::arg("f"), nb::arg("name") = "python")
+      .def(
+          "set_bounds",
+          [](PyProblem& p, const VectorArg& lower, const VectorArg& upper) {
+            check_size(lower, p.problem.num_variables(), "Problem.set_bounds: lower");
+            check_size(upper, p.problem.num_variables(), "Problem.set_bounds: upper");
+            if (lower.hasNaN() || upper.hasNaN() || (lower.array() > upper.array()).any())
+              throw std::invalid_argument(
+                  "Problem.set_bounds: bounds contain NaN or a lower bound exceeds its upper");
+            p.problem.set_bounds(lower, upper);
+          },
+          nb::arg("lower"), nb::arg("upper"))
+      .def(
+          "cost",
+          [](PyProblem& p, const VectorArg& q) {
+            check_size(q, p.problem.num_variables(), "Problem.cost: q");
+            const double c = p.problem.cost(Eigen::VectorXd(q));
+            p.rethrow();
+            return c;
+          },
+          nb::arg("q"));
+
+  nb::class_<DynSolver>(m, "Solver",
+                        "conga's Levenberg-Marquardt solver with box limits and augmented-"
+                        "Lagrangian equality constraints.")
+      .def(nb::init<const O&>(), nb::arg("options") = O{})
+      .def_prop_rw("options", &DynSolver::options, &DynSolver::set_options)
+      .def(
+          "solve",
+          [](DynSolver& s, PyProblem& p, const VectorArg& q0) {
+            check_size(q0, p.problem.num_variables(), "Solver.solve: q0");
+            Eigen::VectorXd q = q0;
+            S summary;
+            if (p.python->callables.empty()) {
+              nb::gil_scoped_release release;
+              s.solve(p.problem, q, summary);
+            } else {
+              s.solve(p.problem, q, summary);
+              p.rethrow();
+            }
+            return std::make_pair(q, summary);
+          },
+          nb::arg("problem"), nb::arg("q0"),
+          "(q, summary). Without Python terms the solve runs without the GIL.")
+      .def_prop_ro("multipliers",
+                   [](const DynSolver& s) { return Eigen::VectorXd(s.multipliers()); });
+}
+
+}  // namespace conga::python
