@@ -7,7 +7,7 @@ import pytest
 
 from conftest import REPO
 
-EXAMPLES = ["align_axes.py", "reach_circle.py"]
+EXAMPLES = ["reach_point.py", "reach_circle.py", "reach_plane.py", "align_axes.py"]
 
 
 @pytest.mark.parametrize("script", EXAMPLES)
