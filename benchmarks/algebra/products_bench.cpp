@@ -1,7 +1,10 @@
-// Motor products and sandwiches in double. Inputs pass through DoNotOptimize so that nothing is
-// folded at compile time; each iteration does one operation.
+// Motor products and sandwiches in double (fused, as two products, and one motor on many). Inputs
+// pass through DoNotOptimize so that nothing is folded at compile time; each iteration does one
+// operation.
 #include <benchmark/benchmark.h>
 
+#include <array>
+#include <cstdint>
 #include <random>
 
 #include <conga/algebra.hpp>
@@ -41,6 +44,51 @@ BENCHMARK_CAPTURE(sandwich, point, point(0.1, 0.2, 0.3));
 BENCHMARK_CAPTURE(sandwich, line, line(std::array{0.1, 0.2, 0.3}, std::array{0.0, 0.6, 0.8}));
 BENCHMARK_CAPTURE(sandwich, sphere, sphere(std::array{0.1, 0.2, 0.3}, 0.5));
 BENCHMARK_CAPTURE(sandwich,
+                  circle,
+                  circle(std::array{0.1, 0.2, 0.3}, std::array{0.0, 0.6, 0.8}, 0.5));
+
+// The two products (V X) Ṽ that apply() computed before it fused the sandwich, for the ratio in
+// the same run.
+template <class Primitive>
+void two_products(benchmark::State& state, Primitive x) {
+  Motor<double> m = sample_motor(3);
+  constexpr Mask out = detail::sandwich_mask(masks::motor, Primitive::mask);
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(m);
+    benchmark::DoNotOptimize(x);
+    auto y = geometric(geometric(m, x), reverse(m)).template eval<out>();
+    benchmark::DoNotOptimize(y);
+  }
+}
+BENCHMARK_CAPTURE(two_products, point, point(0.1, 0.2, 0.3));
+BENCHMARK_CAPTURE(two_products, line, line(std::array{0.1, 0.2, 0.3}, std::array{0.0, 0.6, 0.8}));
+BENCHMARK_CAPTURE(two_products,
+                  circle,
+                  circle(std::array{0.1, 0.2, 0.3}, std::array{0.0, 0.6, 0.8}, 0.5));
+
+// One motor applied to 64 operands through SandwichMap (matrix built once); time per operand.
+template <class Primitive>
+void sandwich_map(benchmark::State& state, Primitive x) {
+  Motor<double> m = sample_motor(3);
+  std::array<Primitive, 64> xs;
+  for (std::size_t i = 0; i < xs.size(); ++i) {
+    xs[i] = x;
+    xs[i][0] += 0.01 * static_cast<double>(i);
+  }
+  using Map = SandwichMap<double, masks::motor, Primitive::mask>;
+  std::array<Multivector<double, Map::result_mask>, 64> ys;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(m);
+    benchmark::DoNotOptimize(xs.data());
+    const Map map(m);
+    for (std::size_t i = 0; i < xs.size(); ++i) ys[i] = map(xs[i]);
+    benchmark::DoNotOptimize(ys.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(xs.size()));
+}
+BENCHMARK_CAPTURE(sandwich_map, point, point(0.1, 0.2, 0.3));
+BENCHMARK_CAPTURE(sandwich_map,
                   circle,
                   circle(std::array{0.1, 0.2, 0.3}, std::array{0.0, 0.6, 0.8}, 0.5));
 
