@@ -47,22 +47,21 @@ BENCHMARK_CAPTURE(sandwich,
                   circle,
                   circle(std::array{0.1, 0.2, 0.3}, std::array{0.0, 0.6, 0.8}, 0.5));
 
-// The two products (V X) Ṽ that apply() computed before it fused the sandwich, for the ratio in
-// the same run.
+// The same sandwiches as one fused product (apply_fused), for the ratio in the same run.
 template <class Primitive>
-void two_products(benchmark::State& state, Primitive x) {
+void sandwich_fused(benchmark::State& state, Primitive x) {
   Motor<double> m = sample_motor(3);
-  constexpr Mask out = detail::sandwich_mask(masks::motor, Primitive::mask);
   for (auto _ : state) {
     benchmark::DoNotOptimize(m);
     benchmark::DoNotOptimize(x);
-    auto y = geometric(geometric(m, x), reverse(m)).template eval<out>();
+    auto y = apply_fused(m, x);
     benchmark::DoNotOptimize(y);
   }
 }
-BENCHMARK_CAPTURE(two_products, point, point(0.1, 0.2, 0.3));
-BENCHMARK_CAPTURE(two_products, line, line(std::array{0.1, 0.2, 0.3}, std::array{0.0, 0.6, 0.8}));
-BENCHMARK_CAPTURE(two_products,
+BENCHMARK_CAPTURE(sandwich_fused, point, point(0.1, 0.2, 0.3));
+BENCHMARK_CAPTURE(sandwich_fused, line, line(std::array{0.1, 0.2, 0.3}, std::array{0.0, 0.6, 0.8}));
+BENCHMARK_CAPTURE(sandwich_fused, sphere, sphere(std::array{0.1, 0.2, 0.3}, 0.5));
+BENCHMARK_CAPTURE(sandwich_fused,
                   circle,
                   circle(std::array{0.1, 0.2, 0.3}, std::array{0.0, 0.6, 0.8}, 0.5));
 

@@ -1,4 +1,4 @@
-// The fused sandwich (detail::SandwichTable behind apply and SandwichMap) against the two
+// The fused sandwich (detail::SandwichTable behind apply_fused and SandwichMap) against the two
 // geometric products (V X) Ṽ and against the reference algebra, at many random inputs: unit
 // motors, scaled and non-unit motors, rotors, translators, and every primitive type.
 #include <gtest/gtest.h>
@@ -34,7 +34,7 @@ double scale(const V& v, const X& x) {
 
 template <class V, class X>
 void expect_same_as_two_products(const V& v, const X& x) {
-  const auto fused = apply(v, x);
+  const auto fused = apply_fused(v, x);
   const auto reference = two_products(v, x);
   static_assert(std::is_same_v<decltype(fused), decltype(reference)>);
   const double tol = 64 * std::numeric_limits<double>::epsilon() * scale(v, x);
@@ -79,7 +79,7 @@ TEST(Sandwich, FusedEqualsTwoProductsOnEveryPrimitive) {
   check_all_versors<Multivector<double, masks::pseudoscalar>>(rng);
 }
 
-TEST(Sandwich, MapEqualsApplyBitForBit) {
+TEST(Sandwich, MapEqualsApplyFusedBitForBit) {
   std::mt19937 rng(17);
   for (int t = 0; t < kSamples; ++t) {
     const Motor<double> M = test::random_motor(rng);
@@ -87,29 +87,19 @@ TEST(Sandwich, MapEqualsApplyBitForBit) {
     const SandwichMap<double, masks::motor, masks::point> point_map(M);
     for (int r = 0; r < 4; ++r) {
       const auto C = test::random_multivector<Circle<double>>(rng);
-      const Circle<double> a = map(C), b = apply(M, C);
+      const Circle<double> a = map(C), b = apply_fused(M, C);
       for (int i = 0; i < Circle<double>::size; ++i) ASSERT_EQ(a[i], b[i]);
       const auto X = test::random_multivector<Point<double>>(rng);
-      const Point<double> p = point_map(X), q = apply(M, X);
+      const Point<double> p = point_map(X), q = apply_fused(M, X);
       for (int i = 0; i < Point<double>::size; ++i) ASSERT_EQ(p[i], q[i]);
     }
   }
 }
 
-TEST(Sandwich, LargeOperandsTakeTheTwoProducts) {
-  // A dense operand (32 blades) is not fused; the result is still the grade-preserving part.
-  std::mt19937 rng(18);
-  const Motor<double> M = test::random_motor(rng);
-  const auto x = test::random_multivector<Dense<double>>(rng);
-  const auto y = apply(M, x);
-  const auto z = two_products(M, x);
-  for (int i = 0; i < decltype(y)::size; ++i) EXPECT_EQ(y[i], z[i]);
-}
-
 TEST(Sandwich, ConstantEvaluated) {
   constexpr Motor<double> M{{0.0, 0.0, 0.0, 1.0, 0.5, 0.0, 0.0, 0.0}};  // π about z, then shift
   constexpr Point<double> X{{1.0, 0.0, 0.0, 1.0, 0.5}};
-  constexpr Point<double> Y = apply(M, X);
+  constexpr Point<double> Y = apply_fused(M, X);
   static_assert(Y[3] == 1.0);  // e0 stays 1 for a unit motor
 }
 

@@ -35,6 +35,7 @@ struct SandwichApplyTerm {
 
 struct SandwichCounts {
   int pairs = 0, entry_terms = 0, entries = 0;
+  unsigned long long pair_used = 0;  ///< bit i·8 + l: the pair (i, l) occurs
 };
 
 template <Mask V, Mask X, Mask Out>
@@ -43,13 +44,16 @@ struct SandwichTable {
 
   /// c_kjil for storage indices, i ≤ l; computed once per instantiation.
   struct Coefficients {
-    // [k][j][i][l]; apply() uses this table only for V within the motor blades (nv ≤ 8).
-    std::array<double, static_cast<std::size_t>(ny* nx* nv* nv)> c{};
+    // [k][j][pair], pair (i ≤ l) in triangular order; apply() uses this table only for V within
+    // the motor blades (nv ≤ 8).
+    static constexpr int np = nv * (nv + 1) / 2;
+    std::array<double, static_cast<std::size_t>(ny* nx* np)> c{};
+    static constexpr int pair_of(int i, int l) { return i * nv - i * (i - 1) / 2 + (l - i); }
     constexpr double& at(int k, int j, int i, int l) {
-      return c[static_cast<std::size_t>(((k * nx + j) * nv + i) * nv + l)];
+      return c[static_cast<std::size_t>((k * nx + j) * np + pair_of(i, l))];
     }
     constexpr double at(int k, int j, int i, int l) const {
-      return c[static_cast<std::size_t>(((k * nx + j) * nv + i) * nv + l)];
+      return c[static_cast<std::size_t>((k * nx + j) * np + pair_of(i, l))];
     }
   };
   static constexpr int blade_of(Mask m, int n) {
@@ -58,22 +62,33 @@ struct SandwichTable {
     return -1;
   }
   static constexpr Coefficients make_coefficients() {
-    // Each basis product e_i e_j once, then times ẽ_l, distributed over the output blades.
+    // e_i e_j once per pair, and (mid blade) ẽ_l once per mid blade and l: as many basis products
+    // as the two-product tables need, distributed over the output blades.
+    TermList right[32][8] = {};
+    bool right_done[32] = {};
     Coefficients t;
     for (int i = 0; i < nv; ++i)
       for (int j = 0; j < nx; ++j) {
         const TermList ij = basis_product(blade_of(V, i), blade_of(X, j));
-        for (int l = 0; l < nv; ++l) {
-          const int bl = blade_of(V, l), gl = grade_of(bl);
-          const double reverse_sign = ((gl * (gl - 1) / 2) % 2) ? -1.0 : 1.0;
-          for (int r = 0; r < ij.size; ++r) {
-            const TermList ijl = basis_product(static_cast<int>(ij.bits[r]), bl);
+        for (int r = 0; r < ij.size; ++r) {
+          const int mid = static_cast<int>(ij.bits[r]);
+          if (!right_done[mid]) {
+            for (int l = 0; l < nv; ++l) {
+              const int bl = blade_of(V, l), gl = grade_of(bl);
+              const double reverse_sign = ((gl * (gl - 1) / 2) % 2) ? -1.0 : 1.0;
+              right[mid][l] = basis_product(mid, bl);
+              for (int s = 0; s < right[mid][l].size; ++s) right[mid][l].coef[s] *= reverse_sign;
+            }
+            right_done[mid] = true;
+          }
+          for (int l = 0; l < nv; ++l) {
+            const TermList& ijl = right[mid][l];
             for (int s = 0; s < ijl.size; ++s) {
               const int bk = static_cast<int>(ijl.bits[s]);
               if (!contains(Out, bk)) continue;
               // v_i v_l and v_l v_i are the same pair: store it under (min, max).
               t.at(storage_index(Out, bk), j, std::min(i, l), std::max(i, l)) +=
-                  ij.coef[r] * ijl.coef[s] * reverse_sign;
+                  ij.coef[r] * ijl.coef[s];
             }
           }
         }
@@ -84,7 +99,6 @@ struct SandwichTable {
 
   static constexpr SandwichCounts make_counts() {
     SandwichCounts n;
-    bool pair_used[16][16] = {};
     for (int k = 0; k < ny; ++k)
       for (int j = 0; j < nx; ++j) {
         bool entry = false;
@@ -93,13 +107,12 @@ struct SandwichTable {
             if (coefficients.at(k, j, i, l) != 0.0) {
               ++n.entry_terms;
               entry = true;
-              pair_used[i][l] = true;
+              n.pair_used |= 1ull << (i * 8 + l);
             }
         if (entry) ++n.entries;
       }
-    for (int i = 0; i < nv; ++i)
-      for (int l = i; l < nv; ++l)
-        if (pair_used[i][l]) ++n.pairs;
+    for (int b = 0; b < 64; ++b)
+      if ((n.pair_used >> b) & 1ull) ++n.pairs;
     return n;
   }
   static constexpr SandwichCounts counts = make_counts();
@@ -111,19 +124,14 @@ struct SandwichTable {
   };
   static constexpr Tables make_tables() {
     Tables t;
-    int pair_index[16][16] = {};
+    int pair_index[8][8] = {};
     int np = 0;
     for (int i = 0; i < nv; ++i)
-      for (int l = i; l < nv; ++l) {
-        bool used = false;
-        for (int k = 0; k < ny; ++k)
-          for (int j = 0; j < nx; ++j)
-            if (coefficients.at(k, j, i, l) != 0.0) used = true;
-        if (used) {
+      for (int l = i; l < nv; ++l)
+        if ((counts.pair_used >> (i * 8 + l)) & 1ull) {
           pair_index[i][l] = np;
           t.pairs[static_cast<std::size_t>(np++)] = {i, l};
         }
-      }
     int ne = 0, nt = 0;
     for (int k = 0; k < ny; ++k) {
       bool k_written = false;
@@ -147,34 +155,42 @@ struct SandwichTable {
   }
   static constexpr Tables tables = make_tables();
 
-  /// Output blades no term reaches (structurally zero for this V and X).
-  static constexpr bool every_output_written = [] {
-    bool written[32] = {};
-    for (const auto& a : tables.apply_terms) written[a.k] = true;
-    for (int k = 0; k < ny; ++k)
-      if (!written[k]) return false;
-    return true;
-  }();
-
   // ---- stage 1: q_p = v_i v_l ----
   template <class T, std::size_t... P>
   static constexpr void pair_products(const T* v, T* q, std::index_sequence<P...>) {
     ((q[P] = v[tables.pairs[P].i] * v[tables.pairs[P].l]), ...);
   }
   // ---- stage 2: A_e = Σ c q_p ----
-  template <class T, std::size_t... I>
+  template <std::size_t Offset, class T, std::size_t... I>
   static constexpr void entries(const T* q, T* a, std::index_sequence<I...>) {
     constexpr auto& t = tables.entry_terms;
-    ((t[I].first ? void(a[t[I].e] = scaled(t[I].coef, q[t[I].p]))
-                 : void(a[t[I].e] += scaled(t[I].coef, q[t[I].p]))),
+    ((t[Offset + I].first
+          ? void(a[t[Offset + I].e] = scaled(t[Offset + I].coef, q[t[Offset + I].p]))
+          : void(a[t[Offset + I].e] += scaled(t[Offset + I].coef, q[t[Offset + I].p]))),
      ...);
   }
   // ---- stage 3: y_k = Σ_j A_kj x_j ----
-  template <class T, std::size_t... I>
+  template <std::size_t Offset, class T, std::size_t... I>
   static constexpr void apply_entries(const T* a, const T* x, T* y, std::index_sequence<I...>) {
     constexpr auto& t = tables.apply_terms;
-    ((t[I].first ? void(y[t[I].k] = a[t[I].e] * x[t[I].j])
-                 : void(y[t[I].k] += a[t[I].e] * x[t[I].j])),
+    ((t[Offset + I].first ? void(y[t[Offset + I].k] = a[t[Offset + I].e] * x[t[Offset + I].j])
+                          : void(y[t[Offset + I].k] += a[t[Offset + I].e] * x[t[Offset + I].j])),
+     ...);
+  }
+  // Folds of at most `chunk` terms each: clang limits the nesting of one fold expression to 256
+  // (-fbracket-depth), and a 16-blade operand has a few thousand entry terms.
+  static constexpr std::size_t chunk = 128;
+  static constexpr std::size_t entry_term_count = static_cast<std::size_t>(counts.entry_terms);
+  template <class T, std::size_t... C>
+  static constexpr void entry_chunks(const T* q, T* a, std::index_sequence<C...>) {
+    (entries<C * chunk>(q, a,
+                        std::make_index_sequence<std::min(chunk, entry_term_count - C * chunk)>{}),
+     ...);
+  }
+  template <class T, std::size_t... C>
+  static constexpr void apply_chunks(const T* a, const T* x, T* y, std::index_sequence<C...>) {
+    (apply_entries<C * chunk>(a, x, y,
+                              std::make_index_sequence<std::min(chunk, entry_count - C * chunk)>{}),
      ...);
   }
 
@@ -185,12 +201,12 @@ struct SandwichTable {
   static constexpr void matrix(const T* v, T* a) {
     std::array<T, static_cast<std::size_t>(counts.pairs)> q{};
     pair_products(v, q.data(), std::make_index_sequence<static_cast<std::size_t>(counts.pairs)>{});
-    entries(q.data(), a, std::make_index_sequence<static_cast<std::size_t>(counts.entry_terms)>{});
+    entry_chunks(q.data(), a, std::make_index_sequence<(entry_term_count + chunk - 1) / chunk>{});
   }
   /// y = A x. Outputs no term reaches are left as they are (callers zero-initialise).
   template <class T>
   static constexpr void apply(const T* a, const T* x, T* y) {
-    apply_entries(a, x, y, std::make_index_sequence<entry_count>{});
+    apply_chunks(a, x, y, std::make_index_sequence<(entry_count + chunk - 1) / chunk>{});
   }
 
   template <class T>
