@@ -16,7 +16,7 @@ set(CONGA_BUILD_EXAMPLES OFF CACHE BOOL "" FORCE)
 set(CONGA_BUILD_BENCHMARKS OFF CACHE BOOL "" FORCE)
 add_subdirectory(${CMAKE_CURRENT_SOURCE_DIR}/.. conga EXCLUDE_FROM_ALL)
 
-find_package(Python 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
+find_package(Python 3.9 REQUIRED COMPONENTS Interpreter Development.Module NumPy)
 find_package(nanobind CONFIG REQUIRED)
 
 # One translation unit per module area, so that the two build jobs share the work evenly.
@@ -51,7 +51,7 @@ if(CONGA_PYTHON_PREBUILT AND EXISTS ${prebuilt_precompiled})
 else()
   set(precompiled_target conga::precompiled)
 endif()
-target_link_libraries(_core PRIVATE ${precompiled_target})
+target_link_libraries(_core PRIVATE ${precompiled_target} Python::NumPy)
 target_compile_options(_core PRIVATE -Wall -Wextra -Wpedantic)
 # nanobind's own headers are not ours to keep -Wpedantic-clean: include them as system headers.
 target_include_directories(_core SYSTEM PRIVATE ${nanobind_DIR}/../include

@@ -139,7 +139,8 @@ void bind_algebra(nb::module_& m) {
               throw std::invalid_argument("Motor.from_axis_angle: the axis is zero or not finite");
             return motor(n, angle, vec3(t, "Motor.from_axis_angle: t"));
           },
-          nb::arg("axis"), nb::arg("angle"), nb::arg("t") = Eigen::Vector3d::Zero(),
+          nb::arg("axis"), nb::arg("angle"),
+          nb::arg("t") = Eigen::Vector3d(Eigen::Vector3d::Zero()),
           "Rotation by `angle` [rad] about `axis` through the origin, then translation by t.")
       .def_static(
           "from_dual_quaternion",
@@ -168,10 +169,10 @@ void bind_algebra(nb::module_& m) {
           nb::arg("H"), "From a 4x4 homogeneous transform.")
       .def_prop_ro(
           "coefficients",
-          [](Motor<double>& M) {
-            return nb::ndarray<nb::numpy, double, nb::shape<8>>(M.c.data(), {8}, nb::handle());
+          [](nb::handle self) {
+            Motor<double>& M = nb::cast<Motor<double>&>(self);
+            return NumpyArray{numpy_view(M.c.data(), 8, self)};
           },
-          nb::rv_policy::reference_internal,
           "The 8 coefficients as a writable NumPy view (no copy) of this motor.")
       .def(
           "__mul__",
@@ -264,10 +265,11 @@ void bind_algebra(nb::module_& m) {
                   })
       .def_prop_ro(
           "coefficients",
-          [](Dense<double>& X) {
-            return nb::ndarray<nb::numpy, double, nb::shape<32>>(X.c.data(), {32}, nb::handle());
+          [](nb::handle self) {
+            Dense<double>& X = nb::cast<Dense<double>&>(self);
+            return NumpyArray{numpy_view(X.c.data(), 32, self)};
           },
-          nb::rv_policy::reference_internal, "The 32 coefficients as a writable NumPy view.")
+          "The 32 coefficients as a writable NumPy view.")
       .def("__add__",
            [](const Dense<double>& a, const Dense<double>& b) -> Dense<double> { return a + b; })
       .def("__sub__",

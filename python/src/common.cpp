@@ -6,6 +6,9 @@
 
 #include "common.hpp"
 
+#define NPY_NO_DEPRECATED_API NPY_1_7_API_VERSION
+#include <numpy/arrayobject.h>
+
 namespace conga::python {
 
 void check_size(const VectorArg& v, Eigen::Index size, const char* what) {
@@ -53,14 +56,37 @@ const double* checked_batch(const BatchArray& a, Eigen::Index cols, const char* 
 }
 
 OutBuffer new_array(std::initializer_list<std::size_t> shape) {
-  std::size_t count = 1;
-  for (std::size_t s : shape) count *= s;
-  double* data = new double[std::max<std::size_t>(count, 1)]();
-  nb::capsule owner(data, [](void* p) noexcept { delete[] static_cast<double*>(p); });
+  Py_ssize_t dims[3];
+  int ndim = 0;
+  for (std::size_t s : shape) dims[ndim++] = static_cast<Py_ssize_t>(s);
   OutBuffer out;
-  out.data = data;
-  out.array = OutArray(data, shape.size(), shape.begin(), owner);
+  out.array.object = new_numpy(ndim, dims, &out.data);
   return out;
+}
+
+nb::object new_numpy(int ndim, const Py_ssize_t* shape, double** data) {
+  npy_intp dims[3];
+  for (int i = 0; i < ndim; ++i) dims[i] = static_cast<npy_intp>(shape[i]);
+  PyObject* array = PyArray_SimpleNew(ndim, dims, NPY_DOUBLE);
+  if (array == nullptr) throw nb::python_error();
+  *data = static_cast<double*>(PyArray_DATA(reinterpret_cast<PyArrayObject*>(array)));
+  return nb::steal(array);
+}
+
+nb::object numpy_view(double* data, Py_ssize_t size, nb::handle owner) {
+  npy_intp dims[1] = {static_cast<npy_intp>(size)};
+  PyObject* array = PyArray_SimpleNewFromData(1, dims, NPY_DOUBLE, data);
+  if (array == nullptr) throw nb::python_error();
+  // The array keeps its owner (the Motor or Multivector) alive; SetBaseObject steals a reference.
+  if (PyArray_SetBaseObject(reinterpret_cast<PyArrayObject*>(array), owner.inc_ref().ptr()) < 0) {
+    Py_DECREF(array);
+    throw nb::python_error();
+  }
+  return nb::steal(array);
+}
+
+void init_numpy() {
+  if (_import_array() < 0) throw nb::python_error();
 }
 
 void parallel_for(std::size_t n,

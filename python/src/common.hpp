@@ -10,7 +10,6 @@
 #include <variant>
 #include <vector>
 
-#include <nanobind/eigen/dense.h>
 #include <nanobind/nanobind.h>
 #include <nanobind/ndarray.h>
 #include <Eigen/Core>
@@ -19,6 +18,7 @@
 #include "conga/cdts/dual_arm.hpp"
 #include "conga/cdts/residual.hpp"
 #include "conga/kinematics/chain.hpp"
+#include "numpy_eigen.hpp"
 
 namespace conga::python {
 
@@ -85,8 +85,8 @@ const double* checked_batch(const BatchArray& a,
                             Eigen::Index cols,
                             const char* what);
 
-/// A new NumPy float64 array of the given shape, owning its zero-initialised buffer.
-using OutArray = nb::ndarray<nb::numpy, double>;
+/// A new NumPy float64 array of the given shape (C order), its buffer to be filled by the caller.
+using OutArray = NumpyArray;
 struct OutBuffer {
   double* data = nullptr;
   OutArray array;
@@ -122,7 +122,7 @@ namespace nanobind::detail {
 template <>
 struct type_caster<conga::python::VectorArg> {
   using Array = conga::python::VectorArg::Array;
-  NB_TYPE_CASTER(conga::python::VectorArg, const_name("numpy.ndarray[dtype=float64, shape=(*)]"))
+  NB_TYPE_CASTER(conga::python::VectorArg, const_name("numpy.typing.ArrayLike"))
 
   bool from_python(handle src, uint8_t flags, cleanup_list* cleanup) noexcept {
     make_caster<Array> array;

@@ -5,6 +5,7 @@ NB_MODULE(_core, m) {
   m.doc() =
       "conga: conformal geometric algebra for robotics and the cooperative dual-task space "
       "(C++ core, nanobind bindings).";
+  conga::python::init_numpy();
   conga::python::bind_algebra(m);
   conga::python::bind_kinematics(m);
   conga::python::bind_batch(m);
