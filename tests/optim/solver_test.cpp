@@ -10,6 +10,7 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <string>
 
 #include "common/jacobian_tester.hpp"
 #include "optim/test_problems.hpp"
@@ -210,6 +211,8 @@ TEST(Solver, MaxIterationsStopsAndReportsHistory) {
   EXPECT_EQ(s.cost_history.size(), 4u);
   EXPECT_TRUE(q.allFinite());
   EXPECT_NEAR(s.final_cost, problem.cost(q), 1e-15);
+  EXPECT_EQ(s.dominant_term, "residual 0");  // the only term carries all of the cost
+  EXPECT_NEAR(s.dominant_value, s.final_cost, 1e-15);
 }
 
 // ---- box limits ------------------------------------------------------------------------------
@@ -333,6 +336,83 @@ TEST(Solver, RankDeficientConstraintsGiveTheSameSolution) {
   // The multipliers are the minimum-norm ones: orthogonal to the null space of B4ᵀ.
   const Eigen::MatrixXd null_left = B4.transpose().fullPivLu().kernel();
   EXPECT_LE((null_left.transpose() * solver.multipliers()).norm(), 1e-6);
+}
+
+/// The SQP mode's first step from y = 0 solves the stabilised KKT system
+///     [JᵀJ + λD  Aᵀ; A  −I/ρ′] (s, w) = −(Jᵀr, c/(1 + λ)),   ρ′ = (1 + λ)ρ₀,
+/// (docs/math/solvers.md §4b), here with λ = 10⁻¹⁵, checked against a dense LU solve of that
+/// (n + m)² system — also for a rank-deficient A, for which the system stays nonsingular.
+TEST(Solver, SqpStepSolvesTheStabilisedKktSystem) {
+  std::mt19937 rng(21);
+  std::normal_distribution<double> g;
+  for (const bool deficient : {false, true}) {
+    const Eigen::MatrixXd M = Eigen::MatrixXd::NullaryExpr(7, 5, [&] { return g(rng); });
+    const Eigen::VectorXd b = Eigen::VectorXd::NullaryExpr(7, [&] { return g(rng); });
+    const Eigen::MatrixXd B = Eigen::MatrixXd::NullaryExpr(2, 5, [&] { return g(rng); });
+    const Eigen::VectorXd d = Eigen::VectorXd::NullaryExpr(2, [&] { return g(rng); });
+    const int m = deficient ? 4 : 2;
+    Eigen::MatrixXd A(m, 5);
+    Eigen::VectorXd e(m);
+    if (deficient) {
+      A << B, 2.0 * B.row(0), B.row(0) + B.row(1);
+      e << d, 2.0 * d[0], d[0] + d[1];
+    } else {
+      A = B;
+      e = d;
+    }
+    Problem<> problem(5);
+    problem.add_residual(7, linear_term<Eigen::Dynamic>(M, b));
+    problem.add_constraint(m, linear_term<Eigen::Dynamic>(A, e));
+    Options options;
+    options.max_iterations = 1;
+    options.initial_damping = options.min_damping;
+    ASSERT_EQ(options.constraint_method, ConstraintMethod::sqp);  // the default
+    const Eigen::VectorXd q0 = Eigen::VectorXd::NullaryExpr(5, [&] { return g(rng); });
+    Eigen::VectorXd q = q0;
+    const Summary s = Solver<>(options).solve(problem, q);
+    ASSERT_EQ(s.accepted_steps, 1) << s.brief_report();
+
+    const Eigen::MatrixXd JtJ = M.transpose() * M;
+    const double lambda = options.initial_damping;
+    const double rho = 10.0 * JtJ.diagonal().maxCoeff() / (A.transpose() * A).diagonal().maxCoeff();
+    Eigen::VectorXd D = JtJ.diagonal();
+    D = D.cwiseMax(options.min_relative_diagonal * D.maxCoeff());
+    Eigen::MatrixXd K = Eigen::MatrixXd::Zero(5 + m, 5 + m);
+    K.topLeftCorner(5, 5) = JtJ;
+    K.topLeftCorner(5, 5).diagonal() += lambda * D;
+    K.topRightCorner(5, m) = A.transpose();
+    K.bottomLeftCorner(m, 5) = A;
+    K.bottomRightCorner(m, m) = -Eigen::MatrixXd::Identity(m, m) / ((1.0 + lambda) * rho);
+    Eigen::VectorXd rhs(5 + m);
+    rhs << -M.transpose() * (M * q0 - b), -(A * q0 - e) / (1.0 + lambda);
+    const Eigen::VectorXd kkt = K.fullPivLu().solve(rhs);
+    EXPECT_LE((K * kkt - rhs).norm(), 1e-12 * (1.0 + rhs.norm()));
+    EXPECT_LE((q - q0 - kkt.head(5)).norm(), 1e-10 * (1.0 + kkt.head(5).norm())) << deficient;
+  }
+}
+
+/// Both constraint methods reach the same KKT points. (SQP is not always the faster one: it took
+/// 24 iterations against 16 on one of these.)
+TEST(Solver, SqpAndAugmentedLagrangianAgree) {
+  PlanarArm<3> arm{{0.7, 0.5, 0.3}, {0, 0}};
+  const Vector<3> q0(0.3, 0.6, -0.4);
+  for (const Eigen::Vector2d& target :
+       {Eigen::Vector2d(0.9, 0.6), Eigen::Vector2d(-0.4, 0.9), Eigen::Vector2d(0.2, -1.1)}) {
+    Problem<3> problem;
+    problem.add_residual(3, test::displacement_term<3>(q0));
+    problem.add_constraint(16, test::redundant_reach_term<3, 3>(arm, target, 8));  // rank 2
+    Options sqp, al;
+    al.constraint_method = ConstraintMethod::augmented_lagrangian;
+    Vector<3> a = q0, b = q0;
+    const Summary sa = solve(problem, a, sqp);
+    const Summary sb = solve(problem, b, al);
+    EXPECT_EQ(sa.status, Status::converged) << sa.brief_report();
+    EXPECT_EQ(sb.status, Status::converged) << sb.brief_report();
+    EXPECT_LE((a - b).norm(), 1e-8) << target.transpose();
+    EXPECT_LE(sa.gradient_norm, 1e-8) << sa.brief_report();
+    EXPECT_LE(sa.iterations, 40) << sa.brief_report();
+    EXPECT_LE(sb.iterations, 40) << sb.brief_report();
+  }
 }
 
 TEST(Solver, ProjectionOntoTheUnitSphere) {
@@ -490,15 +570,28 @@ TEST(Solver, ZeroMultiplierSolutionAfterLargeEarlyForces) {
         J->block<1, 4>(1, 4) = 2.0 * x2.transpose() * J2;
       }
     });
+    SCOPED_TRACE(testing::Message() << "radius " << R << ", centre x " << circle.center_x);
     Options options;
     options.max_iterations = 300;
+    options.constraint_method = ConstraintMethod::augmented_lagrangian;
     Vector<8> q = q0;
     const Summary s = solve(problem, q, options);
-    SCOPED_TRACE(testing::Message() << "radius " << R << ", centre x " << circle.center_x);
     EXPECT_EQ(s.status, Status::converged) << s.brief_report();
     EXPECT_LE(s.final_cost, 1e-20);
     EXPECT_LE(s.constraint_violation, 1e-10);
     EXPECT_LE(s.iterations, 100);
+    // The SQP mode converges on every case too, to a KKT point; on (0.8, 0.6) that point is a
+    // local minimum of cost 0.104 instead of the rigid fit (docs/math/solvers.md §4).
+    options.constraint_method = ConstraintMethod::sqp;
+    Vector<8> p = q0;
+    const Summary t = solve(problem, p, options);
+    EXPECT_EQ(t.status, Status::converged) << t.brief_report();
+    EXPECT_LE(t.constraint_violation, 1e-10);
+    EXPECT_LE(t.gradient_norm, 1e-8) << t.brief_report();
+    EXPECT_LE(t.iterations, 100);
+    if (!(R == 0.8 && circle.center_x == 0.6)) {
+      EXPECT_LE(t.final_cost, 1e-20) << t.brief_report();
+    }
   }
 }
 
@@ -508,14 +601,21 @@ TEST(Solver, UnreachableTargetIsInfeasibleWithBestEffort) {
   Problem<2> problem;
   problem.add_residual(2, test::displacement_term<2>(Vector<2>(0.4, 0.8)));
   problem.add_constraint(2, test::reach_term<2, 2>(arm, {3.0, 0.0}));
-  Vector<2> q(0.4, 0.8);
-  const Summary s = solve(problem, q);
-  EXPECT_EQ(s.status, Status::infeasible) << s.brief_report();
-  ASSERT_TRUE(q.allFinite());
-  EXPECT_TRUE(std::isfinite(s.final_cost));
-  EXPECT_GE(s.constraint_violation, 1.0 - 1e-9);
-  const Eigen::Vector2d p = arm.end_point(q, static_cast<Eigen::Matrix2d*>(nullptr));
-  EXPECT_LE((p - Eigen::Vector2d(2.0, 0.0)).norm(), 1e-3) << p.transpose();
+  for (const auto method : {ConstraintMethod::sqp, ConstraintMethod::augmented_lagrangian}) {
+    Options options;
+    options.constraint_method = method;
+    Vector<2> q(0.4, 0.8);
+    const Summary s = solve(problem, q, options);
+    EXPECT_EQ(s.status, Status::infeasible) << s.brief_report();
+    EXPECT_EQ(s.dominant_term, "constraint 0");  // unnamed: by its index (issue 15)
+    EXPECT_GE(s.dominant_value, 1.0 - 1e-9);
+    EXPECT_NE(s.brief_report().find("dominated by 'constraint 0'"), std::string::npos);
+    ASSERT_TRUE(q.allFinite());
+    EXPECT_TRUE(std::isfinite(s.final_cost));
+    EXPECT_GE(s.constraint_violation, 1.0 - 1e-9);
+    const Eigen::Vector2d p = arm.end_point(q, static_cast<Eigen::Matrix2d*>(nullptr));
+    EXPECT_LE((p - Eigen::Vector2d(2.0, 0.0)).norm(), 1e-3) << p.transpose();
+  }
 }
 
 TEST(Solver, ContradictoryConstraintsAreInfeasible) {
@@ -527,11 +627,15 @@ TEST(Solver, ContradictoryConstraintsAreInfeasible) {
     c[1] = q[0] - 2.0;
     if (J != nullptr) J->col(0).setOnes();
   });
-  Vector<2> q(0.0, 0.3);
-  const Summary s = solve(problem, q);
-  EXPECT_EQ(s.status, Status::infeasible) << s.brief_report();
-  EXPECT_NEAR(q[0], 1.5, 1e-3);
-  EXPECT_TRUE(std::isfinite(s.final_cost));
+  for (const auto method : {ConstraintMethod::sqp, ConstraintMethod::augmented_lagrangian}) {
+    Options options;
+    options.constraint_method = method;
+    Vector<2> q(0.0, 0.3);
+    const Summary s = solve(problem, q, options);
+    EXPECT_EQ(s.status, Status::infeasible) << s.brief_report();
+    EXPECT_NEAR(q[0], 1.5, 1e-3);
+    EXPECT_TRUE(std::isfinite(s.final_cost));
+  }
 }
 
 // ---- non-finite terms ---------------------------------------------------------------------------

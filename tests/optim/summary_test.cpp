@@ -57,6 +57,19 @@ TEST(Summary, DetailFollowsTheBriefReport) {
   EXPECT_TRUE(s.detail.empty());
 }
 
+TEST(Summary, BriefReportNamesTheDominantTerm) {
+  Summary s;
+  s.status = Status::infeasible;
+  s.dominant_term = "reach";
+  s.dominant_value = 0.25;
+  const std::string report = s.brief_report();
+  EXPECT_NE(report.find("; dominated by 'reach' (2.50e-01)"), std::string::npos) << report;
+  s.reset();
+  EXPECT_TRUE(s.dominant_term.empty());
+  EXPECT_EQ(s.dominant_value, 0.0);
+  EXPECT_EQ(s.brief_report().find("dominated"), std::string::npos);
+}
+
 TEST(Summary, ResetKeepsTheHistoryStorage) {
   Summary s;
   s.cost_history.reserve(64);

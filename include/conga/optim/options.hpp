@@ -6,6 +6,17 @@
 
 namespace conga::optim {
 
+/// How equality constraints c(q) = 0 are enforced (docs/math/solvers.md §4).
+enum class ConstraintMethod {
+  /// Sequential quadratic programming: each step solves the damped model subject to the
+  /// linearised constraints (normal + tangential step), globalised by the ℓ2 exact-penalty
+  /// merit f + ν‖c‖₂. Few iterations; the default.
+  sqp,
+  /// Augmented Lagrangian: the penalty function f + yᵀc + ½ρ‖c‖² minimised by the same
+  /// Levenberg–Marquardt iteration, multipliers and penalty updated between steps.
+  augmented_lagrangian,
+};
+
 struct Options {
   // ---- stopping --------------------------------------------------------------------------
   /// Upper bound on iterations (each iteration is one linear solve and one evaluation). The
@@ -48,6 +59,10 @@ struct Options {
   double min_relative_decrease = 1e-3;
   /// Consecutive trial points whose terms were non-finite or refused before numerical_failure.
   int max_invalid_steps = 12;
+
+  // ---- equality constraints ------------------------------------------------------------------
+  /// SQP or augmented Lagrangian; without constraints both are the same Levenberg–Marquardt.
+  ConstraintMethod constraint_method = ConstraintMethod::sqp;
 
   // ---- equality constraints: augmented Lagrangian ------------------------------------------
   /// ρ₀ of φ = f + yᵀc + ½ρ‖c‖²; 0 chooses ρ₀ = 10·max(1, f(q₀)) / max(1, ½‖c(q₀)‖²).

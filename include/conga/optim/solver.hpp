@@ -18,10 +18,16 @@
 ///   special treatment; multipliers are kept minimum-norm. y ← y + ρc whenever ‖c‖ has shrunk
 ///   enough since the last update; when φ is stationary without that, ρ grows tenfold; when
 ///   that no longer reduces ‖c‖, the status is `infeasible` (best effort returned).
+/// - SQP mode (Options::constraint_method, the default): the same step is the solution of the
+///   stabilised KKT system [H Aᵀ; A −I/ρ](s, y⁺) = −(∇f, c + y/ρ); after each accepted step whose
+///   KKT residual η halved since the last update, y ← y⁺ = y + ρ(c + As) and ρ ← max(ρ, ρ₀/√η),
+///   so the relaxation 1/ρ vanishes with the residual (superlinear, also for degenerate
+///   constraints such as reach_point's). Otherwise the augmented-Lagrangian rules above apply.
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
 #include <string_view>
 
 #include "conga/optim/detail/cholesky.hpp"
@@ -308,13 +314,12 @@ class Solver {
   /// Σ ŷᵢ∇²cᵢ is linear in ŷ, so when ‖ŷ‖ shrinks S is first scaled down with it: BFGS alone
   /// would keep the curvature of early, large forces, and on a problem whose multipliers end
   /// at zero (reach_circle) that stale curvature stalls the steps along the constraint surface.
-  void update_curvature() {
-    force_ = y_ + rho_ * current_.c;
-    const double force_norm = force_.norm();
+  void update_curvature(const Eigen::VectorXd& force) {
+    const double force_norm = force.norm();
     if (force_norm < previous_force_norm_) S_ *= force_norm / previous_force_norm_;
     previous_force_norm_ = force_norm;
-    secant_.noalias() = current_.A.transpose() * force_;
-    secant_.noalias() -= trial_.A.transpose() * force_;
+    secant_.noalias() = current_.A.transpose() * force;
+    secant_.noalias() -= trial_.A.transpose() * force;
     step_ = current_.q - trial_.q;
     secant_.noalias() += JtJ_ * step_;
     model_ = JtJ_ + S_;
@@ -340,6 +345,11 @@ class Solver {
     summary.message = message;
   }
 
+  /// SQP mode: least-squares multipliers and ∇L at the current point (for the report).
+  void least_squares_multipliers();
+  /// Summary::dominant_term / dominant_value at the current point (a solve that did not converge).
+  void name_dominant_term(const Problem<N>& problem, double violation, Summary& summary) const;
+
   Options options_;
   const VectorType* lower_ = nullptr;
   const VectorType* upper_ = nullptr;
@@ -351,6 +361,8 @@ class Solver {
   double rho_ = 0.0;
   double previous_force_norm_ = 0.0;  // ‖ŷ‖ at the last curvature update
   double lambda_ = 0.0;
+  Eigen::VectorXd small_rhs_, small_work_, small_b_;
+  Eigen::MatrixXd small_gram_;
 };
 
 template <int N>
@@ -379,6 +391,10 @@ void Solver<N>::solve(const Problem<N>& problem, VectorType& q, Summary& summary
   y_.resize(mc);
   force_.resize(mc);
   multipliers_.resize(mc);
+  small_rhs_.resize(mc);
+  small_b_.resize(mc);
+  small_work_.resize(mc);
+  small_gram_.resize(mc, mc);
   summary.reserve_history(o.max_iterations, mc > 0);
 
   // ---- start -----------------------------------------------------------------------------------
@@ -402,6 +418,7 @@ void Solver<N>::solve(const Problem<N>& problem, VectorType& q, Summary& summary
   summary.record(summary.initial_cost, mc > 0, violation);
   linearise();
   rho_ = 0.0;
+  const bool stabilised = o.constraint_method == ConstraintMethod::sqp;
   if (mc > 0) {
     // ρ₀ balances ρAᵀA against JᵀJ (10:1), so that the first steps trade cost against violation
     // instead of jumping to the nearest feasible point of the linearisation.
@@ -418,14 +435,38 @@ void Solver<N>::solve(const Problem<N>& problem, VectorType& q, Summary& summary
 
   Status status = Status::max_iterations;
   std::string_view message = "iteration limit reached";
-  // Augmented-Lagrangian outer step at the current point: multiplier update when ‖c‖∞ shrank
-  // by feasibility_decrease since the last update; otherwise, once φ is minimised for this
-  // (y, ρ) (`inner_done`), a tenfold penalty — or `infeasible` if the last raise already failed
-  // to reduce ‖c‖∞ and ‖c‖ is stationary (a violation that some direction still reduces means
-  // slow progress, not infeasibility). Returns false when the solve must stop as infeasible.
+  // Outer step at the current point. SQP mode first (docs/math/solvers.md §4b): when the KKT
+  // residual η of the new point with the step's multiplier y⁺ has halved since the last such
+  // update, y ← y⁺ and ρ ← max(ρ, ρ₀/√η), so that the regularisation 1/ρ of the stabilised KKT
+  // system shrinks with the residual (superlinear convergence, also with degenerate constraints).
+  // Otherwise the augmented-Lagrangian rule: multiplier update when ‖c‖∞ shrank by
+  // feasibility_decrease since the last update; otherwise, once φ is minimised for this (y, ρ)
+  // (`inner_done`), a tenfold penalty — or `infeasible` if the last raise already failed to
+  // reduce ‖c‖∞ and ‖c‖ is stationary (a violation that some direction still reduces means slow
+  // progress, not infeasibility). Returns false when the solve must stop as infeasible.
+  const double rho_start = rho_;
+  const double violation_start = std::max(violation, std::numeric_limits<double>::min());
+  const double gradient_start =
+      std::max(projected_norm(current_.q, grad_), std::numeric_limits<double>::min());
+  double residual_at_update = 1.0;  // η at the last SQP multiplier update (η = 1 at the start)
+  // η = max(‖c‖∞ / ‖c₀‖∞, ‖Π(∇f + Aᵀy⁺)‖ / ‖Π∇φ₀‖): dimensionless, 1 at the start.
+  const auto kkt_residual = [&] {
+    work_ = grad_f_;
+    work_.noalias() += current_.A.transpose() * multipliers_;  // multipliers_ holds y⁺ here
+    return std::max(violation / violation_start,
+                    projected_norm(current_.q, work_) / gradient_start);
+  };
   const auto outer_step = [&](bool inner_done) {
-    if (violation <= o.feasibility_decrease * violation_at_update ||
-        violation <= o.constraint_tolerance) {
+    const double residual = stabilised ? kkt_residual() : 0.0;
+    if (stabilised && residual <= 0.5 * residual_at_update) {
+      y_ = multipliers_;
+      project_multipliers();
+      residual_at_update = residual;
+      rho_ = std::max(rho_, std::min(o.max_penalty, rho_start / std::sqrt(residual)));
+      violation_at_update = violation;
+      penalty_raised = false;
+    } else if (violation <= o.feasibility_decrease * violation_at_update ||
+               violation <= o.constraint_tolerance) {
       y_ += rho_ * current_.c;
       project_multipliers();
       violation_at_update = violation;
@@ -558,7 +599,19 @@ void Solver<N>::solve(const Problem<N>& problem, VectorType& q, Summary& summary
     const double phi_before = phi;
     const double step_norm = (current_.q - trial_.q).norm();
     linearise();
-    if (mc > 0) update_curvature();
+    if (mc > 0) {
+      if (stabilised) {
+        // y⁺ = y + ρ(c_old + A_old s), the multiplier of the stabilised KKT system.
+        work_ = current_.q - trial_.q;
+        force_ = trial_.c;
+        force_.noalias() += trial_.A * work_;
+        multipliers_ = y_ + rho_ * force_;
+        update_curvature(multipliers_);
+      } else {
+        force_ = y_ + rho_ * current_.c;
+        update_curvature(force_);
+      }
+    }
     combine();
     phi = merit(current_);
     if (mc > 0) {
@@ -595,8 +648,14 @@ void Solver<N>::solve(const Problem<N>& problem, VectorType& q, Summary& summary
   summary.penalty = rho_;
   summary.damping = lambda_;
   for (int i = 0; i < n; ++i) summary.active_bounds += is_held(i, grad_[i]) ? 1 : 0;
+  if (mc > 0 && stabilised) {
+    // The least-squares multipliers and their Lagrangian gradient (see
+    // least_squares_multipliers); the stopping tests above judged the same point by ∇φ.
+    least_squares_multipliers();
+    summary.gradient_norm = projected_norm(current_.q, grad_);
+  }
   if (mc > 0) {
-    multipliers_ = y_ + rho_ * current_.c;
+    if (!stabilised) multipliers_ = y_ + rho_ * current_.c;
     // However the loop ended, a violated constraint at a stationary point of ‖c‖ is infeasible.
     if (violation > o.constraint_tolerance && status != Status::numerical_failure &&
         status != Status::infeasible && violation_stationarity() <= kStationaryViolation) {
@@ -604,7 +663,94 @@ void Solver<N>::solve(const Problem<N>& problem, VectorType& q, Summary& summary
       message = "constraint violation is stationary";
     }
   }
+  if (status != Status::converged) name_dominant_term(problem, violation, summary);
   finish(summary, status, message);
+}
+
+template <int N>
+void Solver<N>::name_dominant_term(const Problem<N>& problem,
+                                   double violation,
+                                   Summary& summary) const {
+  const bool violated = current_.c.size() > 0 && violation > options_.constraint_tolerance;
+  const auto& terms = violated ? problem.constraint_terms() : problem.residual_terms();
+  const Eigen::VectorXd& values = violated ? current_.c : current_.r;
+  Eigen::Index row = 0;
+  int worst = -1;
+  double worst_value = -1.0;
+  for (int k = 0; k < static_cast<int>(terms.size()); ++k) {
+    const auto segment = values.segment(row, terms[k].rows);
+    // r is stored weighted (√w r), so ½‖segment‖² is the term's share of f.
+    const double value =
+        violated ? segment.template lpNorm<Eigen::Infinity>() : 0.5 * segment.squaredNorm();
+    if (value > worst_value) {
+      worst_value = value;
+      worst = k;
+    }
+    row += terms[k].rows;
+  }
+  if (worst < 0) return;
+  const std::string& name = terms[static_cast<std::size_t>(worst)].name;
+  if (!name.empty()) {
+    summary.dominant_term.assign(name);
+  } else {
+    summary.dominant_term.assign(violated ? "constraint " : "residual ");
+    summary.dominant_term.append(std::to_string(worst));
+  }
+  summary.dominant_value = worst_value;
+}
+
+/// Least-squares multipliers at the current point, ŷ = argmin ‖(∇f + Aᵀŷ)_F‖₂ over the free
+/// variables F, into multipliers_, and ∇L = ∇f + Aᵀŷ into grad_ (F judged with the grad_ on
+/// entry). The SQP mode reports these: its iterate's ∇φ carries ρc, which at ρ ≈ 10⁸ and
+/// ‖c‖ ≈ 10⁻¹⁵ is rounding, not a gradient. (A_F A_Fᵀ + εI)ŷ = −A_F ∇f_F is solved with two
+/// steps of iterative refinement, so that ε (which keeps a rank-deficient A_F factorable) leaves
+/// ∇L accurate to rounding along every direction A_F resolves.
+template <int N>
+void Solver<N>::least_squares_multipliers() {
+  const Eigen::Index n = current_.q.size();
+  const Eigen::Index m = current_.c.size();
+  for (Eigen::Index i = 0; i < n; ++i) held_[i] = is_held(i, grad_[i]);
+  small_gram_.setZero();
+  small_b_.setZero();
+  for (Eigen::Index k = 0; k < n; ++k) {
+    if (held_[k]) continue;
+    const auto a = current_.A.col(k);
+    for (Eigen::Index j = 0; j < m; ++j) {
+      small_b_[j] -= a[j] * grad_f_[k];
+      for (Eigen::Index i = j; i < m; ++i) small_gram_(i, j) += a[i] * a[j];
+    }
+  }
+  multipliers_.setZero();
+  grad_ = grad_f_;
+  const double scale = small_gram_.diagonal().maxCoeff();
+  if (!(scale > 0.0)) return;
+  // Keep G = A_F A_Fᵀ in the strict upper triangle and small_work_ (diagonal) for the residuals.
+  for (Eigen::Index j = 0; j < m; ++j)
+    for (Eigen::Index i = j + 1; i < m; ++i) small_gram_(j, i) = small_gram_(i, j);
+  small_work_ = small_gram_.diagonal();
+  for (Eigen::Index i = 0; i < m; ++i) small_gram_(i, i) += 1e-12 * scale;
+  if (!detail::cholesky_in_place(small_gram_)) return;
+  small_rhs_ = small_b_;
+  detail::cholesky_solve_in_place(small_gram_, small_rhs_);
+  multipliers_ = small_rhs_;
+  for (int refinement = 0; refinement < 2; ++refinement) {  // ŷ ← ŷ + (G + εI)⁻¹(b − Gŷ)
+    for (Eigen::Index i = 0; i < m; ++i) {
+      double product = small_work_[i] * multipliers_[i];
+      for (Eigen::Index j = 0; j < m; ++j)
+        if (j != i) product += small_gram_(std::min(i, j), std::max(i, j)) * multipliers_[j];
+      small_rhs_[i] = small_b_[i] - product;
+    }
+    detail::cholesky_solve_in_place(small_gram_, small_rhs_);
+    multipliers_ += small_rhs_;
+  }
+  // The refinement resolves ŷ along range(A_F) but lets rounding grow along null(A_Fᵀ) (by up to
+  // 1/ε); the minimum-norm ŷ with the same Aᵀŷ removes that: ŷ ← A(AᵀA + εI)⁻¹Aᵀŷ.
+  if (factor_normal_matrix(false)) {
+    work_.noalias() = current_.A.transpose() * multipliers_;
+    detail::cholesky_solve_in_place(normal_, work_);
+    multipliers_.noalias() = current_.A * work_;
+  }
+  grad_.noalias() += current_.A.transpose() * multipliers_;
 }
 
 /// One-call convenience: `Solver<N>(options).solve(problem, q)`.

@@ -65,6 +65,13 @@ struct Summary {
   double penalty = 0.0;        ///< final augmented-Lagrangian penalty ρ (0 without constraints)
   double damping = 0.0;        ///< final Levenberg–Marquardt damping λ
   int active_bounds = 0;       ///< variables held at a bound in the last step
+  /// When the solve did not converge: the term that dominates what is left — the constraint
+  /// term with the largest ‖cₖ‖∞ if ‖c‖∞ > constraint_tolerance, else the residual term with the
+  /// largest share ½wₖ‖rₖ‖² of the cost — by its name (or "constraint k" / "residual k" if it
+  /// has none), and that norm or share in dominant_value. Empty after a converged solve. Owns
+  /// its text (its storage is reused across solves into the same Summary).
+  std::string dominant_term;
+  double dominant_value = 0.0;
   /// Further detail from a back-end in its own words (Ceres' message when Ceres refused the
   /// options or failed); empty from conga's own solver. Owns its text.
   std::string detail;
@@ -81,6 +88,8 @@ struct Summary {
     initial_cost = final_cost = std::numeric_limits<double>::quiet_NaN();
     constraint_violation = gradient_norm = penalty = damping = 0.0;
     active_bounds = 0;
+    dominant_term.clear();
+    dominant_value = 0.0;
     detail.clear();
     cost_history.clear();
     constraint_history.clear();
@@ -114,7 +123,13 @@ struct Summary {
                   std::string(to_string(status)).c_str(), static_cast<int>(message.size()),
                   message.data(), iterations, accepted_steps, initial_cost, final_cost,
                   constraint_violation, gradient_norm, active_bounds);
-    return detail.empty() ? std::string(line) : std::string(line) + ": " + detail;
+    std::string report(line);
+    if (!dominant_term.empty()) {
+      char value[32];
+      std::snprintf(value, sizeof value, "%.2e", dominant_value);
+      report += "; dominated by '" + dominant_term + "' (" + value + ")";
+    }
+    return detail.empty() ? report : report + ": " + detail;
   }
 };
 
