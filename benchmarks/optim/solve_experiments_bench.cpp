@@ -3,7 +3,8 @@
 //  - ReachPoint: experiment A (eq. 22), the first target (in front of arm 1), minimal joint change
 //    subject to (X_t ∧ P)/|x1 − x2| = 0 — a constrained problem (14 variables, 10 constraint rows);
 //  - ReachPlaneCooperative: Fig. 2's cooperative problem, least squares on Π × P (unconstrained).
-// "Ours" reuses one Solver and one Summary (the allocation-free warm path); "Ceres" calls
+// "Ours" is the default SQP mode, "OursAugmentedLagrangian" the augmented-Lagrangian mode; "Ours"
+// reuses one Solver and one Summary (the allocation-free warm path); "Ceres" calls
 // solve_with_ceres as a user does (it builds its ceres::Problem each time). Counters: iterations
 // and final cost of the last solve, and whether it converged.
 #include <benchmark/benchmark.h>
@@ -72,10 +73,17 @@ auto reach_plane_cooperative() {
 void BM_ReachPoint_Ours(benchmark::State& state) {
   solve_ours(state, reach_point(), reach_point_options());
 }
+// The same problem with the augmented-Lagrangian mode (the default before the SQP mode).
+void BM_ReachPoint_OursAugmentedLagrangian(benchmark::State& state) {
+  optim::Options options = reach_point_options();
+  options.constraint_method = optim::ConstraintMethod::augmented_lagrangian;
+  solve_ours(state, reach_point(), options);
+}
 void BM_ReachPlaneCooperative_Ours(benchmark::State& state) {
   solve_ours(state, reach_plane_cooperative(), reach_plane_options());
 }
 BENCHMARK(BM_ReachPoint_Ours)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ReachPoint_OursAugmentedLagrangian)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ReachPlaneCooperative_Ours)->Unit(benchmark::kMicrosecond);
 
 #if defined(CONGA_HAVE_CERES_BACKEND)

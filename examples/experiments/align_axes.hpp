@@ -87,11 +87,11 @@ Line<double> end_effector_z_axis();
 /// absolute z axis (the normal of a plate held by both hands) is tilted by ≈ 0.5 rad.
 Configuration tilted_start();
 
-/// Solver settings of experiment C. λ₀ = 1 instead of the default 1e-4: with nearly undamped
-/// first steps our solver jumps towards a farther solution of eq. 24 (joint change 1.94 rad
-/// instead of 1.25) and stalls there at |c| ≈ 1e-8 ("infeasible"); damped first steps follow
-/// the nearest one, in ≈ 115 iterations, hence the limit of 300. Ceres (trust radius 1/λ₀)
-/// reaches the nearest one either way.
+/// Solver settings of experiment C: the defaults (SQP mode, λ₀ = 1e-4) with a budget of 300
+/// iterations instead of 100 (eq. 24 takes ≈ 80: its path passes a near-stationary point of a
+/// farther solution branch, cost ≈ 1.9, before it reaches the nearest one, cost 0.784). The
+/// augmented-Lagrangian mode needed λ₀ = 1 here (with undamped first steps it ended on the
+/// farther branch) and 90 iterations.
 optim::Options align_axes_options();
 
 /// eq. 24 from q0: the end effectors' x axes become one line.

@@ -36,7 +36,6 @@ Configuration tilted_start() {
 
 optim::Options align_axes_options() {
   optim::Options options;
-  options.initial_damping = 1.0;
   options.max_iterations = 300;
   return options;
 }

@@ -36,3 +36,9 @@ foreach(test reach_point reach_circle align_axes reach_plane demo balance_plate)
       CONGA_TEST_HAVE_RENDER=${have_render})
   add_dependencies(examples_${test}_test ${program})
 endforeach()
+
+# The solver's iteration claim on the four constrained experiments (docs/benchmarks.md, optim):
+# both constraint methods, default options, through the experiments' own functions.
+conga_add_test(examples_solver_iterations_test SOURCES solver_iterations_test.cpp)
+conga_example_experiment_setup(examples_solver_iterations_test)
+target_link_libraries(examples_solver_iterations_test PRIVATE conga_example_experiments)
