@@ -263,9 +263,14 @@ void bind_optim(nb::module_& m) {
       .value("bad_input", optim::Status::bad_input)
       .value("numerical_failure", optim::Status::numerical_failure);
 
+  nb::enum_<optim::ConstraintMethod>(m, "ConstraintMethod")
+      .value("sqp", optim::ConstraintMethod::sqp)
+      .value("augmented_lagrangian", optim::ConstraintMethod::augmented_lagrangian);
+
   using O = optim::Options;
   nb::class_<O>(m, "Options", "Settings of the Levenberg-Marquardt / augmented-Lagrangian solver.")
       .def(nb::init<>())
+      .def_rw("constraint_method", &O::constraint_method)
       .def_rw("max_iterations", &O::max_iterations)
       .def_rw("function_tolerance", &O::function_tolerance)
       .def_rw("gradient_tolerance", &O::gradient_tolerance)
@@ -302,6 +307,8 @@ void bind_optim(nb::module_& m) {
       .def_ro("penalty", &S::penalty)
       .def_ro("damping", &S::damping)
       .def_ro("active_bounds", &S::active_bounds)
+      .def_ro("dominant_term", &S::dominant_term)
+      .def_ro("dominant_value", &S::dominant_value)
       .def_ro("cost_history", &S::cost_history)
       .def_ro("constraint_history", &S::constraint_history)
       .def("success", &S::success)
