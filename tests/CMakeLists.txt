@@ -21,7 +21,8 @@ if(CONGA_TEST_PCH)
 endif()
 
 # conga_add_test(<name> SOURCES <files...> [LIBS <targets...>] [LABELS <labels...>] [NO_PCH])
-# One executable per header under test, so a 2-core machine builds them in parallel. NO_PCH: for
+# One executable from the given test files (most modules group theirs: conga_add_test_group
+# below). NO_PCH: for
 # a test that configures Eigen before including it (the allocation tests define
 # EIGEN_RUNTIME_NO_MALLOC, tests/common/allocation_counter.hpp), which a precompiled Eigen
 # would precede. LABELS go to
@@ -51,6 +52,28 @@ function(conga_add_test name)
   if("concurrency" IN_LIST ARG_LABELS)
     target_link_libraries(${name} PRIVATE Threads::Threads)
     add_dependencies(conga_concurrency_tests ${name})
+  endif()
+endfunction()
+
+# conga_add_test_group(<name> TESTS <stems...> [LIBS <targets...>])
+# One executable for several test files <stem>_test.cpp of a module (each still mirrors one
+# header). With CONGA_TEST_UNITY (default ON) CMake compiles them in unity batches of
+# CONGA_TEST_UNITY_BATCH files: the files of a module instantiate the same templates (the
+# workspace, the solver, Eigen's products, GoogleTest's matchers), which a batch instantiates and
+# optimises once instead of once per file, and one program links instead of one per file. The
+# 15 cdts test files took 280 s of g++ CPU one by one and 181 s as one unity file
+# (docs/benchmarks.md, compile time). A test file must therefore keep its helpers in an anonymous
+# namespace under names that are its own. Tests that must stay alone (NO_PCH allocation tests,
+# the `concurrency` ones) use conga_add_test.
+option(CONGA_TEST_UNITY "Compile the files of a test group in unity batches" ON)
+set(CONGA_TEST_UNITY_BATCH 8 CACHE STRING "Test files per unity batch")
+function(conga_add_test_group name)
+  cmake_parse_arguments(ARG "" "" "TESTS;LIBS" ${ARGN})
+  list(TRANSFORM ARG_TESTS APPEND _test.cpp OUTPUT_VARIABLE sources)
+  conga_add_test(${name} SOURCES ${sources} LIBS ${ARG_LIBS})
+  if(CONGA_TEST_UNITY)
+    set_target_properties(${name} PROPERTIES UNITY_BUILD ON
+                                             UNITY_BUILD_BATCH_SIZE ${CONGA_TEST_UNITY_BATCH})
   endif()
 endfunction()
 

@@ -1,7 +1,9 @@
 #pragma once
 // What the paper's experiments share: the dual-Panda rig with the TCP as end effector, the
 // start configuration (both arms at home), a solver entry point that takes --solver into account,
-// and the JSON fields every example writes.
+// and the JSON fields every example writes. The functions that instantiate the solver, Ceres or
+// the Panda's chain are defined once, in experiment.cpp (library conga_example_experiments), so
+// that a program or test including this header does not compile them again.
 #include <Eigen/Core>
 #include <cstdio>
 #include <stdexcept>
@@ -16,10 +18,6 @@
 
 #include "arguments.hpp"
 #include "json_writer.hpp"
-
-#if defined(CONGA_HAVE_CERES_BACKEND)
-#include <conga/optim/ceres.hpp>
-#endif
 
 namespace conga::examples {
 
@@ -64,22 +62,10 @@ enum class SolverBackend { lm, ceres };
 }
 
 /// Solves `problem` from q (overwritten with the result) with the chosen back-end and options.
-inline optim::Summary solve(SolverBackend backend,
-                            const Problem& problem,
-                            Configuration& q,
-                            const optim::Options& options = {}) {
-  if (backend == SolverBackend::ceres) {
-#if defined(CONGA_HAVE_CERES_BACKEND)
-    return optim::solve_with_ceres(problem, q, options);
-#else
-    throw std::runtime_error(
-        "this build of conga has no Ceres back-end (component conga::ceres was not built: "
-        "Ceres 2.1 not found; Debian: libceres-dev)");
-#endif
-  }
-  optim::Solver<14> solver(options);
-  return solver.solve(problem, q);
-}
+optim::Summary solve(SolverBackend backend,
+                     const Problem& problem,
+                     Configuration& q,
+                     const optim::Options& options = {});
 
 /// The pattern of eq. 23 that experiments A and C share: min ½‖q − q0‖² subject to
 /// constraint(q) = 0 (`rows` rows), with the joint limits as bounds.
@@ -97,38 +83,16 @@ Problem minimal_change_problem(const System& system,
 }
 
 /// The end-effector position of arm k (1 or 2) at q.
-inline Eigen::Vector3d end_effector_position(const System& system, const Configuration& q, int k) {
-  const Motor<double> M =
-      k == 1 ? system.arm1().end_effector(q.head<7>()) : system.arm2().end_effector(q.tail<7>());
-  return translation_vector(M);
-}
+Eigen::Vector3d end_effector_position(const System& system, const Configuration& q, int k);
 
 /// The fields every example's JSON carries about the rig.
-inline void write_rig(JsonWriter& json, const Rig& rig) {
-  const Chain<double, 7> flange = robots::franka_panda<double>(robots::PandaEndEffector::flange);
-  const Motor<double> flange_to_ee = reverse(flange.tool()) * rig.arm1.tool();
-  json.key("rig").begin_object();
-  json.member("base1", to_matrix(rig.base1()));
-  json.member("base2", to_matrix(rig.base2()));
-  json.member("flange_to_ee", to_matrix(flange_to_ee));
-  json.member("ee_frame", "panda_hand_tcp");
-  json.end_object();
-}
+void write_rig(JsonWriter& json, const Rig& rig);
 
 /// q1_initial, q2_initial, q1, q2, status, iterations, final_cost.
-inline void write_solution(JsonWriter& json,
-                           const Configuration& q0,
-                           const Configuration& q,
-                           const optim::Summary& summary) {
-  json.member("q1_initial", q0.head<7>());
-  json.member("q2_initial", q0.tail<7>());
-  json.member("q1", q.head<7>());
-  json.member("q2", q.tail<7>());
-  json.member("status", std::string(optim::to_string(summary.status)));
-  json.member("iterations", summary.iterations);
-  json.member("final_cost", summary.final_cost);
-  json.member("constraint_violation", summary.constraint_violation);
-}
+void write_solution(JsonWriter& json,
+                    const Configuration& q0,
+                    const Configuration& q,
+                    const optim::Summary& summary);
 
 inline Eigen::Vector3d to_vector(const std::array<double, 3>& a) {
   return {a[0], a[1], a[2]};

@@ -17,3 +17,21 @@ function(conga_example_experiment_setup target)
   endif()
   conga_target_warnings(${target})
 endfunction()
+
+# conga_add_example_experiments(): the library conga_example_experiments, the experiments'
+# definitions (examples/experiments/*_experiment.cpp and examples/common/experiment.cpp) compiled
+# once for the programs, the demo, their tests and the solver benchmarks. Whichever of examples/
+# and benchmarks/ is configured first defines it.
+function(conga_add_example_experiments)
+  if(TARGET conga_example_experiments)
+    return()
+  endif()
+  set(dir ${PROJECT_SOURCE_DIR}/examples)
+  add_library(conga_example_experiments STATIC
+      ${dir}/common/experiment.cpp
+      ${dir}/experiments/reach_point_experiment.cpp
+      ${dir}/experiments/reach_circle_experiment.cpp
+      ${dir}/experiments/align_axes_experiment.cpp
+      ${dir}/experiments/reach_plane_experiment.cpp)
+  conga_example_experiment_setup(conga_example_experiments)
+endfunction()

@@ -3,12 +3,7 @@
 # (<name>_experiment.cpp) are compiled once into conga_example_experiments, which the programs,
 # the demo (examples/demo) and the tests share.
 include(${PROJECT_SOURCE_DIR}/examples/common/experiments.cmake)
-add_library(conga_example_experiments STATIC
-    reach_point_experiment.cpp
-    reach_circle_experiment.cpp
-    align_axes_experiment.cpp
-    reach_plane_experiment.cpp)
-conga_example_experiment_setup(conga_example_experiments)
+conga_add_example_experiments()
 foreach(experiment reach_point reach_circle align_axes reach_plane)
   add_executable(${experiment} ${experiment}.cpp)
   conga_example_experiment_setup(${experiment})

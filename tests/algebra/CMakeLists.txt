@@ -1,12 +1,8 @@
+# The algebra tests, one file per header (tests mirror include/conga/algebra/), in one program.
 find_package(Ceres QUIET)
-conga_add_test(algebra_products_test SOURCES products_test.cpp)
-conga_add_test(algebra_basis_test SOURCES basis_test.cpp)
-conga_add_test(algebra_multivector_test SOURCES multivector_test.cpp)
-conga_add_test(algebra_primitives_test SOURCES primitives_test.cpp)
-conga_add_test(algebra_motor_test SOURCES motor_test.cpp)
-conga_add_test(algebra_product_matrix_test SOURCES product_matrix_test.cpp)
+set(algebra_tests products basis multivector primitives motor product_matrix exp_log sandwich)
 if(Ceres_FOUND)
-  conga_add_test(algebra_scalar_types_test SOURCES scalar_types_test.cpp LIBS Ceres::ceres)
+  list(APPEND algebra_tests scalar_types)  # float and ceres::Jet instantiations
 endif()
-conga_add_test(algebra_exp_log_test SOURCES exp_log_test.cpp LIBS $<$<BOOL:${Ceres_FOUND}>:Ceres::ceres>)
-conga_add_test(algebra_sandwich_test SOURCES sandwich_test.cpp)
+conga_add_test_group(algebra_tests TESTS ${algebra_tests}
+                     LIBS $<$<BOOL:${Ceres_FOUND}>:Ceres::ceres>)

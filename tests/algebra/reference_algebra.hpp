@@ -121,7 +121,11 @@ inline Dense32 reference(RefKind kind, const Dense32& a, const Dense32& b) {
   Dense32 r = Dense32::Zero();
   for (int ga = 0; ga <= 5; ++ga)
     for (int gb = 0; gb <= 5; ++gb) {
-      const Dense32 ab = reference_product(grade_part(a, ga), grade_part(b, gb));
+      const Dense32 a_part = grade_part(a, ga), b_part = grade_part(b, gb);
+      // A zero part contributes exact zeros: skipping it changes no bit of r, and makes the
+      // blade-pair tests (one grade each) 36 times cheaper, which matters at -O0 under ASan.
+      if (a_part.isZero(0) || b_part.isZero(0)) continue;
+      const Dense32 ab = reference_product(a_part, b_part);
       int want = -1;
       if (kind == RefKind::outer) want = ga + gb;
       if (kind == RefKind::left_contraction) want = gb - ga;

@@ -21,20 +21,21 @@ if(TARGET conga::render)
   set(have_render 1)
 endif()
 
-foreach(test reach_point reach_circle align_axes reach_plane demo balance_plate)
+# The example programs' tests, in one program (each file tests one program, which it runs).
+set(example_tests reach_point reach_circle align_axes reach_plane demo balance_plate)
+conga_add_test_group(examples_tests TESTS ${example_tests} LIBS nlohmann_json::nlohmann_json)
+conga_example_experiment_setup(examples_tests)
+target_link_libraries(examples_tests PRIVATE conga_example_experiments)
+target_compile_definitions(examples_tests PRIVATE
+    CONGA_TEST_HAVE_CERES=${have_ceres} CONGA_TEST_HAVE_RENDER=${have_render})
+foreach(test ${example_tests})
   set(program ${test})
   if(test STREQUAL "demo")
     set(program conga_demo)
   endif()
   string(TOUPPER ${test} upper)
-  conga_add_test(examples_${test}_test SOURCES ${test}_test.cpp LIBS nlohmann_json::nlohmann_json)
-  conga_example_experiment_setup(examples_${test}_test)
-  target_link_libraries(examples_${test}_test PRIVATE conga_example_experiments)
-  target_compile_definitions(examples_${test}_test PRIVATE
-      CONGA_${upper}_PROGRAM="$<TARGET_FILE:${program}>"
-      CONGA_TEST_HAVE_CERES=${have_ceres}
-      CONGA_TEST_HAVE_RENDER=${have_render})
-  add_dependencies(examples_${test}_test ${program})
+  target_compile_definitions(examples_tests PRIVATE CONGA_${upper}_PROGRAM="$<TARGET_FILE:${program}>")
+  add_dependencies(examples_tests ${program})
 endforeach()
 
 # The solver's iteration claim on the four constrained experiments (docs/benchmarks.md, optim):

@@ -1,12 +1,10 @@
-# One test executable per kinematics header (tests mirror include/conga/kinematics/).
+# The kinematics tests, one file per header (tests mirror include/conga/kinematics/), in one
+# program.
 find_package(Ceres QUIET)
-conga_add_test(kinematics_joint_test SOURCES joint_test.cpp)
-conga_add_test(kinematics_link_inertial_test SOURCES link_inertial_test.cpp)
-conga_add_test(kinematics_motor_parts_test SOURCES motor_parts_test.cpp)
-conga_add_test(kinematics_twist_test SOURCES twist_test.cpp)
-conga_add_test(kinematics_chain_test SOURCES chain_test.cpp)
-conga_add_test(kinematics_sincos_test SOURCES sincos_test.cpp)
+set(kinematics_tests joint link_inertial motor_parts twist chain sincos)
 if(Ceres_FOUND)
   # float and ceres::Jet instantiations of every Chain member (needs only ceres/jet.h).
-  conga_add_test(kinematics_scalar_types_test SOURCES scalar_types_test.cpp LIBS Ceres::ceres)
+  list(APPEND kinematics_tests scalar_types)
 endif()
+conga_add_test_group(kinematics_tests TESTS ${kinematics_tests}
+                     LIBS $<$<BOOL:${Ceres_FOUND}>:Ceres::ceres>)

@@ -13,7 +13,7 @@
 namespace conga {
 namespace {
 
-Eigen::VectorXd coefficients(const Motor<double>& M) {
+Eigen::VectorXd motor_coefficients(const Motor<double>& M) {
   return as_eigen(M);
 }
 
@@ -57,7 +57,7 @@ TEST(Joint, DerivativeOfTheMotionIsMotionTimesGenerator) {
       Eigen::VectorXd x(1);
       x << q;
       const Eigen::MatrixXd numeric = test::central_difference(
-          [&](const Eigen::VectorXd& v) { return coefficients(j.transform(v[0])); }, x);
+          [&](const Eigen::VectorXd& v) { return motor_coefficients(j.transform(v[0])); }, x);
       EXPECT_TRUE(
           test::jacobian_near(as_eigen(analytic), numeric, 1e-9, std::string(to_string(type))));
     }

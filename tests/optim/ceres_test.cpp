@@ -16,7 +16,7 @@
 #include "optim/test_problems.hpp"
 
 namespace conga::optim {
-namespace {
+namespace ceres_test {  // named: compiled with the module's other tests
 
 using test::PlanarArm;
 constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -286,5 +286,5 @@ TEST(Ceres, OptionsCeresRejectsComeBackWithCeresOwnReason) {
   EXPECT_EQ(logged, "");
 }
 
-}  // namespace
+}  // namespace ceres_test
 }  // namespace conga::optim

@@ -12,7 +12,7 @@
 #include "conga/optim/ilqr.hpp"
 #include "conga/robots.hpp"
 
-namespace {
+namespace ilqr_dual_arm_test {  // named: compiled with the module's other tests
 
 using namespace conga;
 using Model = optim::OcpModel<14, 28, 14>;
@@ -103,4 +103,4 @@ TEST(IlqrDualArm, Eq26FromATiltedStartLevelsTheAbsoluteFrameAndKeepsTheGrasp) {
               s.brief_report().c_str(), tilt0, tilt_of(check, q_end), rotation, translation);
 }
 
-}  // namespace
+}  // namespace ilqr_dual_arm_test

@@ -12,7 +12,7 @@
 #include "conga/optim/solver.hpp"
 
 namespace conga::optim {
-namespace {
+namespace options_test {  // named: compiled with the module's other tests
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -95,5 +95,5 @@ TEST(Options, ZeroIterationsEvaluatesOnlyTheStart) {
   EXPECT_DOUBLE_EQ(s.final_cost, 4.5);
 }
 
-}  // namespace
+}  // namespace options_test
 }  // namespace conga::optim

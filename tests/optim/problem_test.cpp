@@ -11,7 +11,7 @@
 #include <string>
 
 namespace conga::optim {
-namespace {
+namespace problem_test {  // named: compiled with the module's other tests
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
@@ -175,11 +175,11 @@ TEST(Problem, CheckStartNamesWhatIsWrong) {
   EXPECT_TRUE(p.check_start(Eigen::VectorXd::Constant(3, 5.0)).empty());
 }
 
-}  // namespace
+}  // namespace problem_test
 }  // namespace conga::optim
 
 namespace conga::optim {
-namespace {
+namespace problem_test {  // named: compiled with the module's other tests
 // A term that knows its row count (cdts residuals, JointChangeResidual) is added without
 // repeating it.
 TEST(Problem, AddResidualTakesTheRowCountFromTheTerm) {
@@ -195,5 +195,5 @@ TEST(Problem, AddResidualTakesTheRowCountFromTheTerm) {
   EXPECT_EQ(p.residual_terms()[0].weight, 2.0);
   EXPECT_EQ(p.residual_terms()[0].name, "pair");
 }
-}  // namespace
+}  // namespace problem_test
 }  // namespace conga::optim

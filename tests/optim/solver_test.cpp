@@ -16,7 +16,7 @@
 #include "optim/test_problems.hpp"
 
 namespace conga::optim {
-namespace {
+namespace solver_test {  // named: compiled with the module's other tests
 
 using test::PlanarArm;
 constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -833,5 +833,5 @@ TEST(Solver, OneSolverServesProblemsOfDifferentShapes) {
   EXPECT_LE((a - Eigen::Vector2d(1, 1)).norm(), 1e-9);
 }
 
-}  // namespace
+}  // namespace solver_test
 }  // namespace conga::optim

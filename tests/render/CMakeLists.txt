@@ -12,9 +12,7 @@ target_compile_definitions(conga_render_test_support
     PUBLIC CONGA_RENDER_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/render_output")
 conga_target_warnings(conga_render_test_support)
 
-foreach(test image compare camera scene panda_geometry chain_robot rig context meshes renderer
-        renderer_golden
-        renderer_geometry)
-  conga_add_test(render_${test}_test SOURCES ${test}_test.cpp
-                 LIBS conga::render conga_render_test_support)
-endforeach()
+conga_add_test_group(render_tests
+    TESTS image compare camera scene panda_geometry chain_robot rig context meshes renderer
+          renderer_golden renderer_geometry
+    LIBS conga::render conga_render_test_support)

@@ -1,8 +1,8 @@
-# One test executable per sim header (tests mirror include/conga/sim/), plus the allocation tests,
-# which replace the global allocation functions and so need programs of their own.
-foreach(name plant rigid_plate_plant atomic_file json_writer log plate_balance_run)
-  conga_add_test(sim_${name}_test SOURCES ${name}_test.cpp LIBS conga::sim)
-endforeach()
+# The sim tests, one file per header (tests mirror include/conga/sim/), in one program, plus the
+# allocation tests, which replace the global allocation functions and so need programs of their
+# own.
+conga_add_test_group(sim_tests
+    TESTS plant rigid_plate_plant atomic_file json_writer log plate_balance_run LIBS conga::sim)
 conga_add_test(sim_plant_allocation_test SOURCES plant_allocation_test.cpp LIBS conga::sim NO_PCH)
 conga_add_test(sim_plate_balance_allocation_test SOURCES plate_balance_allocation_test.cpp
                LIBS conga::sim NO_PCH)
@@ -22,13 +22,9 @@ conga_add_long_test(sim_plate_balance_soak_test plate_balance_soak_test.cpp 3600
 
 # MuJoCo as a second plant (component conga::mujoco): built only when the component is.
 if(TARGET conga::mujoco)
-  foreach(name mujoco_mjcf mujoco_model mujoco_plant)
-    conga_add_test(sim_${name}_test SOURCES ${name}_test.cpp LIBS conga::mujoco)
-  endforeach()
+  # mujoco_plant_run: experiment D on MuJoCo and on our plant.
+  conga_add_test_group(sim_mujoco_tests
+      TESTS mujoco_mjcf mujoco_model mujoco_plant mujoco_plant_run LIBS conga::mujoco)
   conga_add_test(sim_mujoco_plant_allocation_test SOURCES mujoco_plant_allocation_test.cpp
                  LIBS conga::mujoco NO_PCH)
-endif()
-if(TARGET conga::mujoco)
-  # Experiment D on MuJoCo and on our plant (the controller's translation unit, ~35 s to build).
-  conga_add_test(sim_mujoco_plant_run_test SOURCES mujoco_plant_run_test.cpp LIBS conga::mujoco)
 endif()

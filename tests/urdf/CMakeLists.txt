@@ -1,4 +1,4 @@
-# Tests of conga::urdf, one executable per header (plus the Panda model files).
+# Tests of conga::urdf, one file per header (plus the Panda model files), in one program.
 if(NOT TARGET conga::urdf)
   message(STATUS "conga: conga::urdf not built, skipping its tests")
   return()
@@ -7,16 +7,7 @@ endif()
 find_package(Threads REQUIRED)
 find_package(console_bridge REQUIRED)  # the test checks that the loader restores its handler
 
-conga_add_test(urdf_load_error_test SOURCES load_error_test.cpp LIBS conga::urdf)
-conga_add_test(urdf_chain_description_test SOURCES chain_description_test.cpp LIBS conga::urdf)
-conga_add_test(urdf_load_chain_description_test
-    SOURCES load_chain_description_test.cpp
-    LIBS conga::urdf console_bridge::console_bridge Threads::Threads)
-conga_add_test(urdf_load_chain_test SOURCES load_chain_test.cpp LIBS conga::urdf)
-
-# The shipped robot files against the Pinocchio oracle and the built-in rig (reads JSON with
-# nlohmann-json, Debian nlohmann-json3-dev, listed in scripts/install-deps.sh).
 find_package(nlohmann_json 3 REQUIRED)
-conga_add_test(urdf_robot_files_test
-    SOURCES robot_files_test.cpp
-    LIBS conga::urdf nlohmann_json::nlohmann_json)
+conga_add_test_group(urdf_tests
+    TESTS load_error chain_description load_chain_description load_chain robot_files
+    LIBS conga::urdf console_bridge::console_bridge Threads::Threads nlohmann_json::nlohmann_json)

@@ -14,7 +14,7 @@
 #include <thread>
 #include <vector>
 
-namespace {
+namespace load_chain_description_test {  // named: compiled with the module's other tests
 
 using conga::urdf::ChainDescription;
 using JointType = conga::urdf::JointDescription::Type;
@@ -778,4 +778,4 @@ TEST(LoadChainDescriptionCorners, AFifoIsRefusedInsteadOfBlocking) {
   }
 }
 
-}  // namespace
+}  // namespace load_chain_description_test

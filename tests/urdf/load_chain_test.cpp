@@ -7,7 +7,7 @@
 #include <cstdlib>
 #include <string>
 
-namespace {
+namespace load_chain_test {  // named: compiled with the module's other tests
 
 using conga::robots::PandaEndEffector;
 using conga::robots::PandaVariant;
@@ -153,4 +153,4 @@ TEST(LoadChain, WrongJointCountOrNoJointIsALoadError) {
   EXPECT_THROW((void)load_chain<double>(kPanda, fixed_only), LoadError);
 }
 
-}  // namespace
+}  // namespace load_chain_test

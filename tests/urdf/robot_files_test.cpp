@@ -17,7 +17,7 @@
 #include <string>
 #include <vector>
 
-namespace {
+namespace robot_files_test {  // named: compiled with the module's other tests
 
 using conga::urdf::ChainDescription;
 using conga::urdf::load_chain_description;
@@ -196,4 +196,4 @@ TEST(DualPandaRig, ArmMountedOnTheRigReachesWhereExpected) {
             1e-5);
 }
 
-}  // namespace
+}  // namespace robot_files_test
