@@ -25,7 +25,7 @@ auto two_products(const V& v, const X& x) {
 
 /// Largest |coefficient| of the inputs' scale: the rounding bound is relative to |V|² |X|.
 template <class V, class X>
-double scale(const V& v, const X& x) {
+double error_scale(const V& v, const X& x) {
   double sv = 0.0, sx = 0.0;
   for (double c : v.c) sv = std::max(sv, std::abs(c));
   for (double c : x.c) sx = std::max(sx, std::abs(c));
@@ -37,7 +37,7 @@ void expect_same_as_two_products(const V& v, const X& x) {
   const auto fused = apply_fused(v, x);
   const auto reference = two_products(v, x);
   static_assert(std::is_same_v<decltype(fused), decltype(reference)>);
-  const double tol = 64 * std::numeric_limits<double>::epsilon() * scale(v, x);
+  const double tol = 64 * std::numeric_limits<double>::epsilon() * error_scale(v, x);
   for (int i = 0; i < decltype(fused)::size; ++i) ASSERT_NEAR(fused[i], reference[i], tol) << i;
   // And against the 32 × 32 reference algebra (independent of conga's tables).
   const test::Dense32 d = test::reference_product(
