@@ -21,14 +21,18 @@ if(TARGET conga::render)
   set(have_render 1)
 endif()
 
-# The example programs' tests, in one program (each file tests one program, which it runs).
-set(example_tests reach_point reach_circle align_axes reach_plane demo balance_plate)
-conga_add_test_group(examples_tests TESTS ${example_tests} LIBS nlohmann_json::nlohmann_json)
+# The example programs' tests, in one program: each of the first six files tests one program,
+# which it runs; solver_iterations checks the solver's iteration claim on the four constrained
+# experiments (docs/benchmarks.md, optim): both constraint methods, default options, through the
+# experiments' own functions.
+set(example_programs reach_point reach_circle align_axes reach_plane demo balance_plate)
+conga_add_test_group(examples_tests TESTS ${example_programs} solver_iterations
+                     LIBS nlohmann_json::nlohmann_json)
 conga_example_experiment_setup(examples_tests)
 target_link_libraries(examples_tests PRIVATE conga_example_experiments)
 target_compile_definitions(examples_tests PRIVATE
     CONGA_TEST_HAVE_CERES=${have_ceres} CONGA_TEST_HAVE_RENDER=${have_render})
-foreach(test ${example_tests})
+foreach(test ${example_programs})
   set(program ${test})
   if(test STREQUAL "demo")
     set(program conga_demo)
@@ -37,9 +41,3 @@ foreach(test ${example_tests})
   target_compile_definitions(examples_tests PRIVATE CONGA_${upper}_PROGRAM="$<TARGET_FILE:${program}>")
   add_dependencies(examples_tests ${program})
 endforeach()
-
-# The solver's iteration claim on the four constrained experiments (docs/benchmarks.md, optim):
-# both constraint methods, default options, through the experiments' own functions.
-conga_add_test(examples_solver_iterations_test SOURCES solver_iterations_test.cpp)
-conga_example_experiment_setup(examples_solver_iterations_test)
-target_link_libraries(examples_solver_iterations_test PRIVATE conga_example_experiments)

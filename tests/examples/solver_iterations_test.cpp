@@ -11,7 +11,7 @@
 #include "experiments/reach_circle.hpp"
 #include "experiments/reach_point.hpp"
 
-namespace {
+namespace solver_iterations_test {  // named: compiled with the module's other tests
 
 using namespace conga;
 using conga::examples::SolverBackend;
@@ -98,4 +98,4 @@ TEST(SqpOnTheExperiments, UnreachableTargetStopsHonestly) {
   }
 }
 
-}  // namespace
+}  // namespace solver_iterations_test
