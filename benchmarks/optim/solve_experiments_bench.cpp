@@ -12,6 +12,10 @@
 #include "../../examples/experiments/reach_plane.hpp"
 #include "../../examples/experiments/reach_point.hpp"
 
+#if defined(CONGA_HAVE_CERES_BACKEND)
+#include <conga/optim/ceres.hpp>
+#endif
+
 namespace {
 
 using namespace conga;
