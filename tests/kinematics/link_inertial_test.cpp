@@ -5,6 +5,7 @@
 
 #include <Eigen/Geometry>
 #include <random>
+#include <stdexcept>
 
 namespace conga {
 namespace {
@@ -79,6 +80,36 @@ TEST(LinkInertial, MasslessBodiesStayMassless) {
   EXPECT_LT((same.com - one.com).norm(), 1e-15);
   EXPECT_LT((same.inertia - one.inertia).norm(), 1e-15);
   EXPECT_EQ(one.cast<float>().mass, 2.0f);
+}
+
+// Issue 15: a run-time sized pose of the wrong size was converted to a fixed 3x3 / 3x1 before
+// any check, and a Release build read past the end of the too-short vector.
+TEST(LinkInertial, CombineRefusesAWronglySizedPoseBeforeReadingIt) {
+  LinkInertial<double> one;
+  one.mass = 2.0;
+  one.inertia = Eigen::Matrix3d::Identity();
+  const Eigen::VectorXd p_short = Eigen::VectorXd::Zero(2);
+  const Eigen::MatrixXd R_small = Eigen::MatrixXd::Identity(2, 2);
+  EXPECT_THROW((void)combine(one, one, Eigen::Matrix3d::Identity(), p_short),
+               std::invalid_argument);
+  EXPECT_THROW((void)combine(one, one, R_small, Eigen::Vector3d::Zero()), std::invalid_argument);
+  // Run-time sized arguments of the right size give the fixed-size result, bit for bit.
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  const Eigen::Vector3d p(0.1, 0.2, -0.3);
+  LinkInertial<double> other = one;
+  other.com = Eigen::Vector3d(0.05, 0, 0.02);
+  const LinkInertial<double> fixed = combine(one, other, R, p);
+  const LinkInertial<double> dynamic = combine(one, other, Eigen::MatrixXd(R), Eigen::VectorXd(p));
+  EXPECT_EQ(fixed.mass, dynamic.mass);
+  EXPECT_EQ(fixed.com, dynamic.com);
+  EXPECT_EQ(fixed.inertia, dynamic.inertia);
+  // Expressions and blocks are accepted as they are.
+  Eigen::Matrix4d X = Eigen::Matrix4d::Identity();
+  X.topLeftCorner<3, 3>() = R;
+  X.topRightCorner<3, 1>() = p;
+  const LinkInertial<double> from_blocks =
+      combine(one, other, X.topLeftCorner<3, 3>(), X.topRightCorner<3, 1>());
+  EXPECT_EQ(fixed.inertia, from_blocks.inertia);
 }
 
 }  // namespace

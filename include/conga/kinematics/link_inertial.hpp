@@ -1,5 +1,7 @@
 #pragma once
 /// Mass properties of one rigid link: data only, the dynamics module interprets them.
+#include <stdexcept>
+#include <string>
 #include <type_traits>
 
 #include <Eigen/Core>
@@ -30,17 +32,44 @@ struct LinkInertial {
   }
 };
 
+namespace kinematics_detail {
+
+/// A 3×3 (kRows = kCols = 3) or 3×1 argument of `combine`: compile-time sizes are checked at
+/// compile time, run-time sizes before any coefficient is read (conventions §4).
+template <int kRows, int kCols, class T, class Derived>
+void check_combine_argument(const Eigen::MatrixBase<Derived>& x, const char* name) {
+  static_assert(std::is_same_v<typename Derived::Scalar, T>,
+                "conga::combine: the pose's scalar type differs from the inertials' (cast one)");
+  static_assert(Derived::RowsAtCompileTime == Eigen::Dynamic || Derived::RowsAtCompileTime == kRows,
+                "conga::combine: R_ab must be 3x3 and p_ab 3x1");
+  static_assert(Derived::ColsAtCompileTime == Eigen::Dynamic || Derived::ColsAtCompileTime == kCols,
+                "conga::combine: R_ab must be 3x3 and p_ab 3x1");
+  if (x.rows() != kRows || x.cols() != kCols)
+    throw std::invalid_argument(std::string("conga::combine: ") + name + " is " +
+                                std::to_string(x.rows()) + "x" + std::to_string(x.cols()) +
+                                ", expected " + std::to_string(kRows) + "x" +
+                                std::to_string(kCols));
+}
+
+}  // namespace kinematics_detail
+
 /// The inertial of two rigidly joined bodies, in the frame of `a`. `b` is given in its own frame,
 /// whose pose in a's frame is (rotation R_ab, translation p_ab). Parallel-axis theorem:
 /// I = I_a + m_a [c_a − c]ₓᵀ[c_a − c]ₓ + R I_b Rᵀ + m_b [c_b' − c]ₓᵀ[c_b' − c]ₓ about the joint
 /// centre of mass c. Two massless bodies give a massless body at the origin.
-template <class T>
+/// R_ab must be 3×3 and p_ab 3×1: fixed sizes that differ do not compile, run-time sizes that
+/// differ throw std::invalid_argument before anything is read.
+template <class T, class DerivedR, class DerivedP>
 [[nodiscard]] LinkInertial<T> combine(const LinkInertial<T>& a,
                                       const LinkInertial<T>& b,
-                                      const std::type_identity_t<Eigen::Matrix<T, 3, 3>>& R_ab,
-                                      const std::type_identity_t<Eigen::Matrix<T, 3, 1>>& p_ab) {
+                                      const Eigen::MatrixBase<DerivedR>& R_ab_in,
+                                      const Eigen::MatrixBase<DerivedP>& p_ab_in) {
   using Vec3 = Eigen::Matrix<T, 3, 1>;
   using Mat3 = Eigen::Matrix<T, 3, 3>;
+  kinematics_detail::check_combine_argument<3, 3, T>(R_ab_in, "R_ab");
+  kinematics_detail::check_combine_argument<3, 1, T>(p_ab_in, "p_ab");
+  const Mat3 R_ab = R_ab_in;
+  const Vec3 p_ab = p_ab_in;
   const T mass = a.mass + b.mass;
   LinkInertial<T> out;
   out.mass = mass;
