@@ -173,6 +173,28 @@ TEST(DualArmWorkspace, ValueOnlyAndJacobianPathsAgreeAndCachesAreConsistent) {
   }
 }
 
+// Issue 15: the workspace's arm1_kinematics() (FK and Jacobian of arm 1) is what the old,
+// misleading arm1() computed; the deprecated name still forwards to it for one release.
+TEST(DualArmWorkspace, ArmKinematicsAreTheChainsEndEffectorAndJacobian) {
+  std::mt19937 rng(57);
+  const auto system = test::panda_system();
+  cdts::DualArmWorkspace<double, 7, 7> ws(system);
+  const auto q = test::random_configuration(rng, system);
+  ws.set_configuration(q);
+  Chain<double, 7>::MotorJacobian J1, J2;
+  const Motor<double> M1 = system.arm1().end_effector(q.head<7>(), &J1);
+  const Motor<double> M2 = system.arm2().end_effector(q.tail<7>(), &J2);
+  for (int k = 0; k < 8; ++k) EXPECT_EQ(ws.arm1_kinematics().motor[k], M1[k]);
+  for (int k = 0; k < 8; ++k) EXPECT_EQ(ws.arm2_kinematics().motor[k], M2[k]);
+  EXPECT_EQ(ws.arm1_kinematics().jacobian, J1);
+  EXPECT_EQ(ws.arm2_kinematics().jacobian, J2);
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wdeprecated-declarations"
+  EXPECT_EQ(&ws.arm1(), &ws.arm1_kinematics());
+  EXPECT_EQ(&ws.arm2(), &ws.arm2_kinematics());
+#pragma GCC diagnostic pop
+}
+
 TEST(DualArmWorkspace, BadInputGivesClearErrorsOrDocumentedNaN) {
   const auto system = test::panda_system();
   cdts::DualArmWorkspace<double, 7, 7> ws(system);

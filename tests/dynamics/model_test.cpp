@@ -62,6 +62,16 @@ TEST(Model, RejectsBadBodiesNamingTheBody) {
             "dynamics::Model: a chain needs at least one body");
 }
 
+// Issue 15: one JointType for the library; the dynamics' name is the kinematics' enum, and a
+// body with a fixed joint (which a chain folds away) is refused.
+TEST(Model, JointTypeIsTheLibrarysAndAFixedBodyIsRefused) {
+  static_assert(std::is_same_v<conga::dynamics::JointType, conga::JointType>);
+  auto b = conga::test::panda_dynamics_model<double>().bodies();
+  b[3].type = conga::JointType::fixed;
+  EXPECT_EQ(message_of([&] { Model<double, 7> m(b); }),
+            "dynamics::Model: body 3: joint type must be revolute or prismatic, not fixed");
+}
+
 TEST(Model, SettersValidate) {
   auto model = conga::test::panda_dynamics_model<double>();
   EXPECT_THROW(model.set_base(2 * Eigen::Matrix3d::Identity(), Eigen::Vector3d::Zero()),

@@ -180,12 +180,21 @@ class DualArmWorkspace {
   }
 
   // ---- the two arms (FK, eq. 4–5) ---------------------------------------------------------
-  /// End-effector motor (world frame) and, after any Jacobian request, its 8 × N_k Jacobian.
-  /// `arm1()`/`arm2()` always include the Jacobian.
+  /// End-effector motor of arm k in the world frame (FK only, eq. 4).
   const Motor<T>& motor1();
   const Motor<T>& motor2();
-  const ArmKinematics<T, N1>& arm1();
-  const ArmKinematics<T, N2>& arm2();
+  /// End-effector motor of arm k and its 8 × N_k analytic Jacobian ∂M_k/∂q_k (eq. 4–5), computed
+  /// on the first call after set_configuration. (`DualArm::arm1()` is the chain itself.)
+  const ArmKinematics<T, N1>& arm1_kinematics();
+  const ArmKinematics<T, N2>& arm2_kinematics();
+  [[deprecated("use arm1_kinematics(); DualArm::arm1() is the chain")]] const ArmKinematics<T, N1>&
+  arm1() {
+    return arm1_kinematics();
+  }
+  [[deprecated("use arm2_kinematics(); DualArm::arm2() is the chain")]] const ArmKinematics<T, N2>&
+  arm2() {
+    return arm2_kinematics();
+  }
 
   // ---- relative motor (eq. 6–7) -----------------------------------------------------------
   const Motor<T>& relative_motor();
@@ -339,9 +348,9 @@ class DualArmWorkspace {
                                      : (cached_point2_value | cached_point2_jacobian);
     if (has(bits)) return;
     if constexpr (K == 1) {
-      X1_ = end_effector_point(arm1(), &J_x1_q1_);
+      X1_ = end_effector_point(arm1_kinematics(), &J_x1_q1_);
     } else {
-      X2_ = end_effector_point(arm2(), &J_x2_q2_);
+      X2_ = end_effector_point(arm2_kinematics(), &J_x2_q2_);
     }
     mark(bits);
   }
@@ -394,12 +403,12 @@ auto DualArmWorkspace<T, N1, N2>::motor2() -> const Motor<T>& {
 }
 
 template <class T, int N1, int N2>
-auto DualArmWorkspace<T, N1, N2>::arm1() -> const ArmKinematics<T, N1>& {
+auto DualArmWorkspace<T, N1, N2>::arm1_kinematics() -> const ArmKinematics<T, N1>& {
   return arm_with_jacobian<1>();
 }
 
 template <class T, int N1, int N2>
-auto DualArmWorkspace<T, N1, N2>::arm2() -> const ArmKinematics<T, N2>& {
+auto DualArmWorkspace<T, N1, N2>::arm2_kinematics() -> const ArmKinematics<T, N2>& {
   return arm_with_jacobian<2>();
 }
 
@@ -415,8 +424,8 @@ auto DualArmWorkspace<T, N1, N2>::relative_motor() -> const Motor<T>& {
 template <class T, int N1, int N2>
 auto DualArmWorkspace<T, N1, N2>::relative_motor_jacobian() -> const MotorJacobianType& {
   if (!has(cached_relative_jacobian)) {
-    const auto& a1 = arm1();
-    const auto& a2 = arm2();
+    const auto& a1 = arm1_kinematics();
+    const auto& a2 = arm2_kinematics();
     M_r_ = cdts::relative_motor(a1, a2, &J_mr_q_);
     mark(cached_relative_value | cached_relative_jacobian);
   }
@@ -438,7 +447,7 @@ auto DualArmWorkspace<T, N1, N2>::absolute_motor_jacobian(Chart chart) -> const 
   const int c = index(chart);
   if (!has(cached_absolute_jacobian[c])) {
     const auto& J_mr = relative_motor_jacobian();
-    M_a_[c] = cdts::absolute_motor(M_r_, J_mr, arm2(), chart, &J_ma_q_[c]);
+    M_a_[c] = cdts::absolute_motor(M_r_, J_mr, arm2_kinematics(), chart, &J_ma_q_[c]);
     mark(cached_absolute_value[c] | cached_absolute_jacobian[c]);
   }
   return J_ma_q_[c];

@@ -39,14 +39,14 @@ class LineAlignmentResidual
     // Jacobian first: the arms' FK-with-Jacobian pass then provides the motors the values use too
     // (the chain's motor-only pass may differ from it by rounding).
     if (J_r_q != nullptr) {
-      (void)ws.arm1();
-      (void)ws.arm2();
+      (void)ws.arm1_kinematics();
+      (void)ws.arm2_kinematics();
     }
     const auto Y1 = apply(ws.motor1(), line1_);
     const auto Y2 = apply(ws.motor2(), line2_);
     if (J_r_q != nullptr) {
-      const auto& a1 = ws.arm1();
-      const auto& a2 = ws.arm2();
+      const auto& a1 = ws.arm1_kinematics();
+      const auto& a2 = ws.arm2_kinematics();
       const Eigen::Index n1 = a1.joints(), n2 = a2.joints();
       // Arm 1: dY1 × Y2 with dY1 = 2⟨dM1 L1 M̃1⟩; arm 2: Y1 × dY2. Each a fixed map · J_k.
       constexpr Mask m1 = Differential1::result_mask, m2 = Differential2::result_mask;

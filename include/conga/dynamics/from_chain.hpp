@@ -38,16 +38,9 @@ template <class T, int N>
     const std::string what =
         "dynamics::model_from_chain: chain '" + chain.name() + "', joint '" + joint.name + "'";
     Body<T>& b = bodies[static_cast<std::size_t>(i)];
-    switch (joint.type) {
-      case conga::JointType::revolute:
-        b.type = JointType::revolute;
-        break;
-      case conga::JointType::prismatic:
-        b.type = JointType::prismatic;
-        break;
-      case conga::JointType::fixed:
-        throw std::invalid_argument(what + ": a fixed joint was not folded by the chain");
-    }
+    if (joint.type == JointType::fixed)
+      throw std::invalid_argument(what + ": a fixed joint was not folded by the chain");
+    b.type = joint.type;
     b.axis = joint.axis;
     detail::rotation_translation(joint.origin, b.origin_rotation, b.origin_translation);
     const LinkInertial<T>& in = joint.inertial;

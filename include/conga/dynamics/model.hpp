@@ -11,17 +11,19 @@
 /// The base frame has pose world_T_base = (base_rotation, base_translation); gravity is given in
 /// WORLD axes, so a tilted base changes the torques (docs/math/dynamics.md §3).
 #include <cmath>
-#include <cstdint>
 #include <stdexcept>
 #include <string>
 #include <utility>
 
 #include "conga/dynamics/spatial_inertia.hpp"
 #include "conga/dynamics/types.hpp"
+#include "conga/kinematics/joint_type.hpp"
 
 namespace conga::dynamics {
 
-enum class JointType : std::uint8_t { revolute, prismatic };
+/// The library's joint kind (conga/kinematics/joint_type.hpp). A body's joint is revolute or
+/// prismatic; a Model refuses `fixed` (a chain folds fixed joints into its origins).
+using JointType = conga::JointType;
 
 /// One moving joint and the rigid body it carries.
 template <class T>
@@ -168,6 +170,9 @@ class Model {
     using std::sqrt;
     Body<T>& b = bodies_[i];
     const std::string name = body_name(i);
+    if (b.type != JointType::revolute && b.type != JointType::prismatic)
+      throw std::invalid_argument(name + ": joint type must be revolute or prismatic, not " +
+                                  std::string(to_string(b.type)));
     check_finite(b.axis, name + ": joint axis");
     const T norm = sqrt(b.axis.squaredNorm());
     if (!(norm > T(1e-9))) throw std::invalid_argument(name + ": joint axis has zero length");

@@ -10,6 +10,8 @@
 #include <type_traits>
 #include <vector>
 
+#include "conga/kinematics/per_joint.hpp"
+
 namespace conga::dynamics {
 
 template <class T>
@@ -28,10 +30,10 @@ using JointVector = Eigen::Matrix<T, N, 1>;
 template <class T, int N>
 using JointMatrix = Eigen::Matrix<T, N, N>;
 
-/// Per-body storage: a `std::array` for a compile-time joint count, a `std::vector` otherwise.
+/// One entry per body, i.e. per moving joint (body i is the link joint i moves): the same
+/// container as the kinematics' `PerJoint`, named for what the dynamics index by.
 template <class X, int N>
-using PerBody =
-    std::conditional_t<N == Eigen::Dynamic, std::vector<X>, std::array<X, (N > 0 ? N : 0)>>;
+using PerBody = PerJoint<X, N>;
 
 namespace detail {
 /// a × b written out: Eigen's cross() is fine for double but this keeps Jet code lean.

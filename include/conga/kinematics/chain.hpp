@@ -43,14 +43,10 @@
 #include "conga/kinematics/joint.hpp"
 #include "conga/kinematics/link_inertial.hpp"
 #include "conga/kinematics/motor_parts.hpp"
+#include "conga/kinematics/per_joint.hpp"
 #include "conga/kinematics/scalar.hpp"
 
 namespace conga {
-
-/// Per-joint storage: std::array for a compile-time joint count, std::vector otherwise.
-template <class X, int N>
-using PerJoint =
-    std::conditional_t<N == Eigen::Dynamic, std::vector<X>, std::array<X, (N > 0 ? N : 1)>>;
 
 /// A frame rigidly attached to a link of the chain (a URDF link reached through fixed joints,
 /// e.g. the Panda's flange, hand and TCP).

@@ -27,28 +27,11 @@
 #include "conga/algebra/rotor.hpp"
 #include "conga/algebra/translator.hpp"
 #include "conga/algebra/types.hpp"
+#include "conga/kinematics/joint_type.hpp"
 #include "conga/kinematics/link_inertial.hpp"
 #include "conga/kinematics/scalar.hpp"
 
 namespace conga {
-
-enum class JointType : unsigned char {
-  revolute,   ///< rotation by q [rad] about `axis` (continuous: revolute without position limits)
-  prismatic,  ///< translation by q [m] along `axis`
-  fixed,      ///< no motion; folded into the next origin (or the tool) by `Chain`
-};
-
-[[nodiscard]] constexpr std::string_view to_string(JointType type) noexcept {
-  switch (type) {
-    case JointType::revolute:
-      return "revolute";
-    case JointType::prismatic:
-      return "prismatic";
-    case JointType::fixed:
-      return "fixed";
-  }
-  return "unknown";
-}
 
 /// Limits of one joint, in rad, rad/s, rad/s², N·m for a revolute joint and m, m/s, m/s², N for
 /// a prismatic joint (jerk in rad/s³ or m/s³, effort rate in N·m/s or N/s). An unknown bound is an
