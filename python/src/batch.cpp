@@ -34,24 +34,50 @@ OutArray fk_batch(const PyChain& c, const BatchArray& Q, int threads) {
       c.chain);
 }
 
-std::pair<OutArray, OutArray> fk_jacobian_batch(const PyChain& c,
-                                                const BatchArray& Q,
-                                                int threads) {
+/// The two Jacobian kinds of a batch: dM/dq (8 rows) and the geometric Jacobian (6 rows, in a
+/// frame).
+struct MotorJacobianKind {
+  static constexpr int rows = 8;
+  template <class C>
+  using Matrix = typename C::MotorJacobian;
+  template <class C, class Q, class J>
+  static Motor<double> evaluate(const C& chain, const Q& q, J& jacobian, JacobianFrame) {
+    return chain.end_effector(q, &jacobian);
+  }
+};
+struct GeometricJacobianKind {
+  static constexpr int rows = 6;
+  template <class C>
+  using Matrix = typename C::GeometricJacobian;
+  template <class C, class Q, class J>
+  static Motor<double> evaluate(const C& chain, const Q& q, J& jacobian, JacobianFrame frame) {
+    return chain.end_effector(q, &jacobian, frame);
+  }
+};
+
+/// Motors (n, 8) and Jacobians (n, Kind::rows, dof) of every row of Q.
+template <class Kind>
+std::pair<OutArray, OutArray> jacobian_batch(const PyChain& c,
+                                             const BatchArray& Q,
+                                             JacobianFrame frame,
+                                             int threads,
+                                             const char* what) {
   return std::visit(
       [&](const auto& chain) {
         using C = std::decay_t<decltype(chain)>;
         constexpr int N = C::joints_at_compile_time;
+        constexpr int R = Kind::rows;
         const Eigen::Index dof = chain.dof();
-        const double* q = checked_batch(Q, dof, "fk_jacobian_batch: Q");
+        const double* q = checked_batch(Q, dof, what);
         const std::size_t n = Q.shape(0);
         OutBuffer motors = new_array({n, 8});
-        OutBuffer jacobians = new_array({n, 8, static_cast<std::size_t>(dof)});
+        OutBuffer jacobians = new_array({n, static_cast<std::size_t>(R), static_cast<std::size_t>(dof)});
         parallel_for(n, threads, [&](std::size_t begin, std::size_t end) {
-          typename C::MotorJacobian J(8, dof);
+          typename Kind::template Matrix<C> J(R, dof);
           for (std::size_t i = begin; i < end; ++i) {
-            const Motor<double> M = chain.end_effector(ConfigMap<C>(q + i * dof, dof), &J);
+            const Motor<double> M = Kind::evaluate(chain, ConfigMap<C>(q + i * dof, dof), J, frame);
             std::copy(M.c.begin(), M.c.end(), motors.data + 8 * i);
-            RowMajorBlock<8, N>(jacobians.data + 8 * dof * i, 8, dof) = J;
+            RowMajorBlock<R, N>(jacobians.data + R * dof * i, R, dof) = J;
           }
         });
         return std::make_pair(motors.array, jacobians.array);
@@ -59,30 +85,18 @@ std::pair<OutArray, OutArray> fk_jacobian_batch(const PyChain& c,
       c.chain);
 }
 
+std::pair<OutArray, OutArray> fk_jacobian_batch(const PyChain& c,
+                                                const BatchArray& Q,
+                                                int threads) {
+  return jacobian_batch<MotorJacobianKind>(c, Q, JacobianFrame::world_aligned, threads,
+                                           "fk_jacobian_batch: Q");
+}
+
 std::pair<OutArray, OutArray> fk_geometric_batch(const PyChain& c,
                                                  const BatchArray& Q,
                                                  JacobianFrame frame,
                                                  int threads) {
-  return std::visit(
-      [&](const auto& chain) {
-        using C = std::decay_t<decltype(chain)>;
-        constexpr int N = C::joints_at_compile_time;
-        const Eigen::Index dof = chain.dof();
-        const double* q = checked_batch(Q, dof, "fk_geometric_batch: Q");
-        const std::size_t n = Q.shape(0);
-        OutBuffer motors = new_array({n, 8});
-        OutBuffer jacobians = new_array({n, 6, static_cast<std::size_t>(dof)});
-        parallel_for(n, threads, [&](std::size_t begin, std::size_t end) {
-          typename C::GeometricJacobian J(6, dof);
-          for (std::size_t i = begin; i < end; ++i) {
-            const Motor<double> M = chain.end_effector(ConfigMap<C>(q + i * dof, dof), &J, frame);
-            std::copy(M.c.begin(), M.c.end(), motors.data + 8 * i);
-            RowMajorBlock<6, N>(jacobians.data + 6 * dof * i, 6, dof) = J;
-          }
-        });
-        return std::make_pair(motors.array, jacobians.array);
-      },
-      c.chain);
+  return jacobian_batch<GeometricJacobianKind>(c, Q, frame, threads, "fk_geometric_batch: Q");
 }
 
 }  // namespace
