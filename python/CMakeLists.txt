@@ -32,39 +32,77 @@ nanobind_add_module(_core NOMINSIZE
     src/dynamics.cpp
     src/cdts.cpp
     src/optim.cpp
+    src/ilqr.cpp
+    src/sim.cpp
     src/residuals_77.cpp
     src/residuals_66.cpp
     src/residuals_76.cpp)
 # CONGA_PYTHON_PREBUILT: the build directory of a CMake preset of this same source tree (e.g.
 # build/release, after `cmake --build`). scripts/test_python.sh passes it so that the extension
-# links the conga::precompiled and conga::urdf archives already compiled there (PIC static
-# libraries) instead of compiling them a second time.
+# links the component archives already compiled there (PIC static libraries: conga::precompiled,
+# and conga::sim, conga::urdf, conga::render, conga::mujoco when this configuration has them)
+# instead of compiling them a second time. A component whose archive is missing there is compiled
+# here.
 set(CONGA_PYTHON_PREBUILT "" CACHE PATH "conga build tree whose component archives to link")
-set(prebuilt_precompiled ${CONGA_PYTHON_PREBUILT}/src/precompiled/libconga_precompiled.a)
-set(prebuilt_urdf ${CONGA_PYTHON_PREBUILT}/src/urdf/libconga_urdf.a)
-if(CONGA_PYTHON_PREBUILT AND EXISTS ${prebuilt_precompiled})
-  message(STATUS "conga python: linking the archives of ${CONGA_PYTHON_PREBUILT}")
-  add_library(conga_python_precompiled INTERFACE)
-  target_link_libraries(conga_python_precompiled INTERFACE conga::conga ${prebuilt_precompiled})
-  target_compile_definitions(conga_python_precompiled INTERFACE CONGA_PRECOMPILED=1)
-  set(precompiled_target conga_python_precompiled)
-else()
-  set(precompiled_target conga::precompiled)
-endif()
-target_link_libraries(_core PRIVATE ${precompiled_target} Python::NumPy)
-target_compile_options(_core PRIVATE -Wall -Wextra -Wpedantic)
+# conga_python_component(<component>): sets conga_python_<component> to the target to link: an
+# imported archive of CONGA_PYTHON_PREBUILT carrying the usage requirements of conga_<component>
+# (its dependencies on other components mapped to their imported archives), or conga::<component>.
+function(conga_python_component component)
+  set(archive ${CONGA_PYTHON_PREBUILT}/src/${component}/libconga_${component}.a)
+  if(NOT CONGA_PYTHON_PREBUILT OR NOT EXISTS ${archive})
+    set(conga_python_${component} conga::${component} PARENT_SCOPE)
+    return()
+  endif()
+  set(imported conga_python_prebuilt_${component})
+  add_library(${imported} STATIC IMPORTED)
+  set_target_properties(${imported} PROPERTIES IMPORTED_LOCATION ${archive})
+  foreach(property INTERFACE_LINK_LIBRARIES INTERFACE_INCLUDE_DIRECTORIES
+                   INTERFACE_SYSTEM_INCLUDE_DIRECTORIES INTERFACE_COMPILE_DEFINITIONS)
+    get_target_property(value conga_${component} ${property})
+    if(value)
+      foreach(other precompiled sim urdf render)
+        if(TARGET conga_python_prebuilt_${other})
+          list(TRANSFORM value REPLACE "^conga::${other}$" conga_python_prebuilt_${other})
+        endif()
+      endforeach()
+      set_target_properties(${imported} PROPERTIES ${property} "${value}")
+    endif()
+  endforeach()
+  message(STATUS "conga python: linking ${archive}")
+  set(conga_python_${component} ${imported} PARENT_SCOPE)
+endfunction()
+
+conga_python_component(precompiled)
+conga_python_component(sim)
+target_link_libraries(_core PRIVATE ${conga_python_precompiled} ${conga_python_sim} Python::NumPy)
+target_compile_options(_core PRIVATE -Wall -Wextra -Wpedantic -Werror)
 # nanobind's own headers are not ours to keep -Wpedantic-clean: include them as system headers.
 target_include_directories(_core SYSTEM PRIVATE ${nanobind_DIR}/../include
                                                ${nanobind_DIR}/../ext/robin_map/include)
 if(TARGET conga::urdf)
-  if(CONGA_PYTHON_PREBUILT AND EXISTS ${prebuilt_urdf})
-    find_package(urdfdom REQUIRED)
-    target_link_libraries(_core PRIVATE ${prebuilt_urdf} urdfdom::urdfdom_model
-                                        console_bridge::console_bridge)
-  else()
-    target_link_libraries(_core PRIVATE conga::urdf)
-  endif()
+  # The urdf archive's usage requirements name urdfdom's imported targets: find them here too.
+  find_package(urdfdom REQUIRED)
+  conga_python_component(urdf)
+  target_link_libraries(_core PRIVATE ${conga_python_urdf})
   target_compile_definitions(_core PRIVATE CONGA_PYTHON_URDF=1)
+endif()
+if(TARGET conga::render)
+  conga_python_component(render)
+  target_sources(_core PRIVATE src/render.cpp)
+  target_link_libraries(_core PRIVATE ${conga_python_render})
+  target_compile_definitions(_core PRIVATE CONGA_PYTHON_RENDER=1)
+endif()
+if(TARGET conga::mujoco)
+  conga_python_component(mujoco)
+  target_link_libraries(_core PRIVATE ${conga_python_mujoco})
+  target_compile_definitions(_core PRIVATE CONGA_PYTHON_MUJOCO=1)
+endif()
+if(TARGET conga::ceres)
+  # Header-only: the back-end's templates are compiled in src/ceres.cpp against Ceres itself.
+  find_package(Ceres 2.1 REQUIRED)
+  target_sources(_core PRIVATE src/ceres.cpp)
+  target_link_libraries(_core PRIVATE Ceres::ceres)
+  target_compile_definitions(_core PRIVATE CONGA_PYTHON_CERES=1)
 endif()
 find_package(Threads REQUIRED)
 target_link_libraries(_core PRIVATE Threads::Threads)
@@ -81,7 +119,16 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/_core.pyi DESTINATION conga COMPONENT 
 # A small C++ program printing the same quantities as the bindings with every bit (hex floats);
 # tests/python compares against it. Built beside the extension, never installed.
 add_executable(conga_python_reference src/reference.cpp)
-target_link_libraries(conga_python_reference PRIVATE ${precompiled_target})
-target_compile_options(conga_python_reference PRIVATE -Wall -Wextra -Wpedantic)
+target_link_libraries(conga_python_reference PRIVATE ${conga_python_precompiled}
+                                                     ${conga_python_sim})
+target_compile_options(conga_python_reference PRIVATE -Wall -Wextra -Wpedantic -Werror)
+if(TARGET conga::ceres)
+  target_link_libraries(conga_python_reference PRIVATE Ceres::ceres)
+  target_compile_definitions(conga_python_reference PRIVATE CONGA_PYTHON_CERES=1)
+endif()
+if(TARGET conga::render)
+  target_link_libraries(conga_python_reference PRIVATE ${conga_python_render})
+  target_compile_definitions(conga_python_reference PRIVATE CONGA_PYTHON_RENDER=1)
+endif()
 file(GENERATE OUTPUT ${CMAKE_BINARY_DIR}/reference_path.txt
      CONTENT "$<TARGET_FILE:conga_python_reference>")

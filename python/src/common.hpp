@@ -4,6 +4,7 @@
 /// the precompiled sizes), NumPy argument checks with clear messages, and array helpers.
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -35,6 +36,14 @@ struct PyChain {
 
 /// Builds the best-fitting AnyChain for a run-time sized chain.
 PyChain make_py_chain(const Chain<double, Eigen::Dynamic>& chain);
+
+/// The Python class `DualArmRig`: both arms as Python chains (copies; the rig owns them) and the
+/// table box.
+struct PyRig {
+  std::string name;
+  PyChain arm1, arm2;
+  Eigen::Vector3d table_center, table_size;
+};
 
 /// The dual-arm workspaces compiled into conga::precompiled: 7 + 7, 6 + 6 and 7 + 6 joints.
 using Workspace77 = cdts::DualArmWorkspace<double, 7, 7>;
@@ -114,6 +123,14 @@ void bind_dynamics(nb::module_& m);
 void bind_cdts(nb::module_& m);
 void bind_residuals(nb::module_& m);
 void bind_optim(nb::module_& m);
+void bind_ilqr(nb::module_& m);
+void bind_sim(nb::module_& m);
+#if defined(CONGA_PYTHON_RENDER)
+void bind_render(nb::module_& m);
+#endif
+#if defined(CONGA_PYTHON_CERES)
+void bind_ceres(nb::module_& m);
+#endif
 
 }  // namespace conga::python
 

@@ -27,13 +27,6 @@ PyChain make_py_chain(const Chain<double, Eigen::Dynamic>& chain) {
 
 namespace {
 
-/// The Python rig: both arms as Python chains (copies; the rig owns them) and the table box.
-struct PyRig {
-  std::string name;
-  PyChain arm1, arm2;
-  Eigen::Vector3d table_center, table_size;
-};
-
 template <class F>
 decltype(auto) visit(const PyChain& c, F&& f) {
   return std::visit(std::forward<F>(f), c.chain);

@@ -13,4 +13,17 @@ NB_MODULE(_core, m) {
   conga::python::bind_cdts(m);
   conga::python::bind_residuals(m);
   conga::python::bind_optim(m);
+  conga::python::bind_ilqr(m);
+  conga::python::bind_sim(m);
+#if defined(CONGA_PYTHON_RENDER)
+  conga::python::bind_render(m);
+  m.attr("has_render") = true;
+#else
+  m.attr("has_render") = false;
+#endif
+#if defined(CONGA_PYTHON_CERES)
+  conga::python::bind_ceres(m);
+#else
+  m.attr("has_ceres") = false;
+#endif
 }

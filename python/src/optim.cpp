@@ -11,55 +11,19 @@
 #include "conga/optim/joint_change_residual.hpp"
 #include "conga/optim/problem.hpp"
 #include "conga/optim/solver.hpp"
+#include "python_terms.hpp"
 #include "residuals.hpp"
 
 namespace conga::python {
 
 namespace {
 
-using DynProblem = optim::Problem<Eigen::Dynamic>;
 using DynSolver = optim::Solver<Eigen::Dynamic>;
 
-/// The Python Problem: the C++ problem, plus what its Python terms need: the first exception a
-/// callable raised (re-raised after the solve; until then every Python term refuses, so the
-/// solver stops quickly and never sees a C++ exception).
-/// What the Python terms of one problem share: their callables (owned here, so that the garbage
-/// collector sees them through Problem's tp_traverse) and the first error one raised.
-struct PythonTerms {
-  std::vector<nb::object> callables;
-  std::optional<nb::python_error> error;
-};
-
-struct PyProblem {
-  explicit PyProblem(int n) : problem(n) {}
-  DynProblem problem;
-  std::shared_ptr<PythonTerms> python = std::make_shared<PythonTerms>();
-
-  void rethrow() {
-    if (python->error.has_value()) {
-      nb::python_error e = std::move(*python->error);
-      python->error.reset();
-      throw e;
-    }
-  }
-};
-
-int problem_traverse(PyObject* self, visitproc visit, void* arg) {
-  Py_VISIT(Py_TYPE(self));
-  if (!nb::inst_ready(self)) return 0;
-  for (const nb::object& f : nb::inst_ptr<PyProblem>(self)->python->callables) Py_VISIT(f.ptr());
-  return 0;
-}
-
-int problem_clear(PyObject* self) {
-  // After this the Python terms refuse to evaluate (their callables are gone).
-  nb::inst_ptr<PyProblem>(self)->python->callables.clear();
-  return 0;
-}
-
-PyType_Slot problem_slots[] = {{Py_tp_traverse, reinterpret_cast<void*>(problem_traverse)},
-                               {Py_tp_clear, reinterpret_cast<void*>(problem_clear)},
-                               {0, nullptr}};
+PyType_Slot problem_slots[] = {
+    {Py_tp_traverse, reinterpret_cast<void*>(traverse_python_terms<PyProblem>)},
+    {Py_tp_clear, reinterpret_cast<void*>(clear_python_terms<PyProblem>)},
+    {0, nullptr}};
 
 /// A Python callable f(q, want_jacobian) -> r | (r, J) | None as a problem term.
 struct PythonTerm {
@@ -72,46 +36,10 @@ struct PythonTerm {
   bool operator()(const Eigen::VectorXd& q,
                   optim::ValueRef value,
                   optim::JacobianRef<Eigen::Dynamic>* J) const {
-    if (terms->error.has_value() || index >= terms->callables.size()) return false;
-    nb::gil_scoped_acquire gil;
-    // Records a Python exception for after the solve; the term then refuses.
-    const auto fail = [&](PyObject* type, const std::string& message) {
-      PyErr_SetString(type, ("term '" + name + "': " + message).c_str());
-      terms->error.emplace();
-      return false;
+    const auto call = [&](const nb::object& f, bool want_jacobian) {
+      return f(Eigen::VectorXd(q), want_jacobian);
     };
-    try {
-      nb::object result = terms->callables[index](Eigen::VectorXd(q), J != nullptr);
-      if (result.is_none()) return false;
-      nb::handle r = result;
-      nb::handle jac_object;
-      if (J != nullptr) {
-        if (!nb::isinstance<nb::tuple>(result) || nb::len(result) != 2)
-          return fail(PyExc_TypeError, "with want_jacobian=True the callable must return (r, J)");
-        r = result[0];
-        jac_object = result[1];
-      }
-      Eigen::VectorXd v;
-      if (!nb::try_cast<Eigen::VectorXd>(r, v))
-        return fail(PyExc_TypeError, "r must be a 1-D array of floats");
-      if (v.size() != rows)
-        return fail(PyExc_ValueError, "r has " + std::to_string(v.size()) + " entries, expected " +
-                                          std::to_string(rows));
-      value = v;
-      if (J == nullptr) return v.allFinite();
-      Eigen::MatrixXd jac;
-      if (!nb::try_cast<Eigen::MatrixXd>(jac_object, jac))
-        return fail(PyExc_TypeError, "J must be a 2-D array of floats");
-      if (jac.rows() != rows || jac.cols() != n)
-        return fail(PyExc_ValueError, "J has shape (" + std::to_string(jac.rows()) + ", " +
-                                          std::to_string(jac.cols()) + "), expected (" +
-                                          std::to_string(rows) + ", " + std::to_string(n) + ")");
-      *J = jac;
-      return v.allFinite() && jac.allFinite();
-    } catch (nb::python_error& e) {
-      terms->error.emplace(std::move(e));
-    }
-    return false;
+    return evaluate_python_term(*terms, index, name, rows, n, call, value, J);
   }
 };
 

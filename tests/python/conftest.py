@@ -37,6 +37,23 @@ def ref():
     return values
 
 
+@pytest.fixture(scope="session")
+def ref_sim():
+    """The iLQR and experiment-D part of the C++ reference (`--ilqr`), as `ref`."""
+    out = subprocess.run([_reference_program(), "--ilqr"], check=True, capture_output=True,
+                         text=True)
+    values = {}
+    for line in out.stdout.splitlines():
+        name, *numbers = line.split()
+        values[name] = np.array([float.fromhex(x) for x in numbers])
+    return values
+
+
+@pytest.fixture(scope="session")
+def reference_program():
+    return _reference_program()
+
+
 @pytest.fixture
 def panda():
     return conga.franka_panda()

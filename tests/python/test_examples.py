@@ -17,3 +17,17 @@ def test_example_claims_hold(script):
                          cwd=os.path.dirname(os.path.abspath(__file__)))
     assert run.returncode == 0, run.stdout + run.stderr
     assert "Claim holds." in run.stdout
+
+
+def test_balance_plate_claims_hold():
+    """Experiment D from Python over 4.6 s (the duration of the C++ program's test): lift, hold
+    and the push at 3 s with its recovery second are all judged."""
+    path = os.path.join(REPO, "examples", "python", "balance_plate.py")
+    run = subprocess.run([sys.executable, path, "--duration", "4.6"], capture_output=True,
+                         text=True, timeout=300, cwd=os.path.dirname(os.path.abspath(__file__)))
+    assert run.returncode == 0, run.stdout + run.stderr
+    assert "claims: hold" in run.stdout and "not judged" not in run.stdout, run.stdout
+    for bad in (["--duration", "-1"], ["--plant", "bogus"]):
+        run = subprocess.run([sys.executable, path] + bad, capture_output=True, text=True,
+                             timeout=60)
+        assert run.returncode == 2, run.stdout + run.stderr

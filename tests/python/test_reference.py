@@ -146,6 +146,51 @@ def test_solve(ref, rig):
     assert same_bits(summary.final_cost, ref["solve_cost"])
 
 
+@pytest.mark.skipif(not conga.has_ceres, reason="built without the Ceres back-end")
+def test_ceres_solve(ref, rig):
+    ws = conga.DualArmWorkspace(rig.arm1, rig.arm2)
+    q = stacked(ref)
+    problem = conga.Problem(14)
+    problem.add_constraint(conga.distance_residual(ws, 0.3))
+    problem.add_residual(conga.joint_change_residual(q), 1.0)
+    problem.set_bounds(ws.lower_limits(), ws.upper_limits())
+    solver = conga.CeresSolver()
+    assert solver.ceres_options.linear_solver_type == conga.CeresLinearSolver.dense_qr
+    qs, summary = solver.solve(problem, q)
+    assert summary.status == conga.Status.converged, summary
+    assert same_bits(qs, ref["ceres_q"])
+    assert same_bits([summary.final_cost, int(summary.status.value)], ref["ceres_summary"])
+    assert "Ceres" in solver.last_ceres_report or "Iterations" in solver.last_ceres_report
+    # The same problem as conga's own solver, to the constraint tolerance.
+    q_lm, _ = conga.Solver().solve(problem, q)
+    assert np.allclose(qs, q_lm, atol=1e-5)
+    with pytest.raises(ValueError, match="14 values"):
+        solver.solve(problem, q[:7])
+    bad = q.copy()
+    bad[0] = np.nan
+    with pytest.raises(ValueError, match="not finite"):
+        solver.solve(problem, bad)
+    solver.ceres_options.max_outer_iterations = 0
+    with pytest.raises(ValueError, match="max_outer_iterations"):
+        solver.solve(problem, q)
+
+
+def test_ceres_with_python_terms_reraises():
+    if not conga.has_ceres:
+        pytest.skip("built without the Ceres back-end")
+    problem = conga.Problem(2)
+    problem.add_python_residual(2, lambda q, j: (q - 1.0, np.eye(2)) if j else q - 1.0)
+    qs, summary = conga.CeresSolver().solve(problem, [0.0, 0.0])
+    assert np.allclose(qs, 1.0) and summary.success()
+
+    def boom(q, j):
+        raise KeyError("from the term")
+
+    problem.add_python_residual(1, boom)
+    with pytest.raises(KeyError, match="from the term"):
+        conga.CeresSolver().solve(problem, [0.0, 0.0])
+
+
 def test_dynamics(ref, rig):
     model = conga.DynamicsModel(rig.arm1)
     q, qd, qdd = q_of(ref, 0), ref["dyn_qd"], ref["dyn_qdd"]
