@@ -17,8 +17,8 @@ TILT_TOLERANCE = 1e-6  # rad, absolute z axis from vertical
 
 
 def options():
+    """As align_axes_experiment.cpp: the default initial damping, at most 300 iterations."""
     o = conga.Options()
-    o.initial_damping = 1.0
     o.max_iterations = 300
     return o
 

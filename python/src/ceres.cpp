@@ -56,25 +56,30 @@ void bind_ceres(nb::module_& m) {
       .def(
           "solve",
           [](PyCeresSolver& s, PyProblem& p, const VectorArg& q0) {
-            check_size(q0, p.problem.num_variables(), "CeresSolver.solve: q0");
+            check_size(q0, p.num_variables(), "CeresSolver.solve: q0");
             if (!q0.allFinite())
               throw std::invalid_argument("CeresSolver.solve: q0 is not finite");
             if (s.ceres_options.max_outer_iterations < 1)
               throw std::invalid_argument("CeresSolver.solve: max_outer_iterations must be >= 1");
-            Eigen::VectorXd q = q0;
             ceres::Solver::Summary ceres_summary;
             optim::CeresOptions c = s.ceres_options;
             c.last_ceres_summary = &ceres_summary;
             optim::Summary summary;
+            Eigen::VectorXd result;
+            const auto run = [&](const auto& problem) {
+              optim::Vector<std::decay_t<decltype(problem)>::compile_time_variables> q = q0;
+              summary = optim::solve_with_ceres(problem, q, s.options, c);
+              result = q;
+            };
             if (p.python->callables.empty()) {
               nb::gil_scoped_release release;
-              summary = optim::solve_with_ceres(p.problem, q, s.options, c);
+              p.visit(run);
             } else {
-              summary = optim::solve_with_ceres(p.problem, q, s.options, c);
+              p.visit(run);
               p.rethrow();
             }
             s.last_report = ceres_summary.BriefReport();
-            return std::make_pair(q, summary);
+            return std::make_pair(result, summary);
           },
           nb::arg("problem"), nb::arg("q0"), "(q, Summary), as conga.Solver.solve.");
   m.attr("has_ceres") = true;

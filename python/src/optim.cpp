@@ -18,14 +18,36 @@ namespace conga::python {
 
 namespace {
 
-using DynSolver = optim::Solver<Eigen::Dynamic>;
+/// The Python Solver: conga's Options and one solver per problem size (the sizes of PyProblem).
+struct PySolver {
+  explicit PySolver(const optim::Options& o) : options(o) {}
+  optim::Options options;
+  optim::Solver<Eigen::Dynamic> dynamic;
+  optim::Solver<7> seven;
+  optim::Solver<14> fourteen;
+  Eigen::VectorXd multipliers;
+
+  template <int N>
+  optim::Solver<N>& for_size() {
+    if constexpr (N == 7)
+      return seven;
+    else if constexpr (N == 14)
+      return fourteen;
+    else
+      return dynamic;
+  }
+};
 
 PyType_Slot problem_slots[] = {
     {Py_tp_traverse, reinterpret_cast<void*>(traverse_python_terms<PyProblem>)},
     {Py_tp_clear, reinterpret_cast<void*>(clear_python_terms<PyProblem>)},
     {0, nullptr}};
 
-/// A Python callable f(q, want_jacobian) -> r | (r, J) | None as a problem term.
+template <class P>
+constexpr int size_of = std::decay_t<P>::compile_time_variables;
+
+/// A Python callable f(q, want_jacobian) -> r | (r, J) | None as a term of a Problem<N>.
+template <int N>
 struct PythonTerm {
   std::shared_ptr<PythonTerms> terms;
   std::size_t index;  ///< of the callable in terms->callables
@@ -33,27 +55,50 @@ struct PythonTerm {
   int n;
   std::string name;
 
-  bool operator()(const Eigen::VectorXd& q,
+  bool operator()(const optim::Vector<N>& q,
                   optim::ValueRef value,
-                  optim::JacobianRef<Eigen::Dynamic>* J) const {
+                  optim::JacobianRef<N>* J) const {
     const auto call = [&](const nb::object& f, bool want_jacobian) {
       return f(Eigen::VectorXd(q), want_jacobian);
     };
-    return evaluate_python_term(*terms, index, name, rows, n, call, value, J);
+    if (J == nullptr) return evaluate_python_term(*terms, index, name, rows, n, call, value, nullptr);
+    PyResidual::Ref ref(*J);
+    return evaluate_python_term(*terms, index, name, rows, n, call, value, &ref);
   }
 };
 
 void check_residual(const PyProblem& p, const PyResidual& r, const char* where) {
-  if (r.dof != p.problem.num_variables())
+  if (r.dof != p.num_variables())
     throw std::invalid_argument(std::string(where) + ": the residual is over " +
                                 std::to_string(r.dof) + " joints, the problem has " +
-                                std::to_string(p.problem.num_variables()) + " variables");
+                                std::to_string(p.num_variables()) + " variables");
 }
 
-/// The term function of a Python Residual (a copy: the problem keeps its own).
-auto term_of(const PyResidual& r) {
-  return [fn = r.evaluate](const Eigen::VectorXd& q, optim::ValueRef value,
-                           optim::JacobianRef<Eigen::Dynamic>* J) { return fn(q, value, J); };
+/// A Python Residual (type-erased over a dynamic q) as a term of a Problem<N> (a copy: the
+/// problem keeps its own). For a fixed N, q is copied into storage the term keeps, so evaluating
+/// allocates nothing after the first call.
+template <int N>
+struct ResidualTerm {
+  std::function<bool(const Eigen::VectorXd&, Eigen::Ref<Eigen::VectorXd>, PyResidual::Ref*)> fn;
+  mutable Eigen::VectorXd q_dynamic;
+
+  bool operator()(const optim::Vector<N>& q, optim::ValueRef value, optim::JacobianRef<N>* J) const {
+    const Eigen::VectorXd* qv = nullptr;
+    if constexpr (N == Eigen::Dynamic) {
+      qv = &q;
+    } else {
+      q_dynamic = q;
+      qv = &q_dynamic;
+    }
+    if (J == nullptr) return fn(*qv, value, nullptr);
+    PyResidual::Ref ref(*J);
+    return fn(*qv, value, &ref);
+  }
+};
+
+template <int N>
+ResidualTerm<N> term_of(const PyResidual& r) {
+  return ResidualTerm<N>{r.evaluate, Eigen::VectorXd(r.dof)};
 }
 
 PyResidual residual_on(const PyWorkspace& w, const ResidualRequest& request) {
@@ -247,16 +292,23 @@ void bind_optim(nb::module_& m) {
                         "min 1/2 sum w_i |r_i(q)|^2 s.t. c(q) = 0, lower <= q <= upper.",
                         nb::type_slots(problem_slots), nb::is_weak_referenceable())
       .def(nb::init<int>(), nb::arg("num_variables"))
-      .def_prop_ro("num_variables", [](const PyProblem& p) { return p.problem.num_variables(); })
+      .def_prop_ro("num_variables", &PyProblem::num_variables)
       .def_prop_ro("num_residual_rows",
-                   [](const PyProblem& p) { return p.problem.num_residual_rows(); })
+                   [](const PyProblem& p) {
+                     return p.visit([](const auto& q) { return q.num_residual_rows(); });
+                   })
       .def_prop_ro("num_constraint_rows",
-                   [](const PyProblem& p) { return p.problem.num_constraint_rows(); })
+                   [](const PyProblem& p) {
+                     return p.visit([](const auto& q) { return q.num_constraint_rows(); });
+                   })
       .def(
           "add_residual",
           [](PyProblem& p, const PyResidual& r, double weight, const std::string& name) {
             check_residual(p, r, "Problem.add_residual");
-            return p.problem.add_residual(r.rows, term_of(r), weight, name.empty() ? r.kind : name);
+            return p.visit([&](auto& problem) {
+              return problem.add_residual(r.rows, term_of<size_of<decltype(problem)>>(r), weight,
+                                          name.empty() ? r.kind : name);
+            });
           },
           nb::arg("residual"), nb::arg("weight") = 1.0, nb::arg("name") = "",
           "Adds a conga residual (evaluated in C++, no Python in the loop).")
@@ -264,16 +316,22 @@ void bind_optim(nb::module_& m) {
           "add_constraint",
           [](PyProblem& p, const PyResidual& r, const std::string& name) {
             check_residual(p, r, "Problem.add_constraint");
-            return p.problem.add_constraint(r.rows, term_of(r), name.empty() ? r.kind : name);
+            return p.visit([&](auto& problem) {
+              return problem.add_constraint(r.rows, term_of<size_of<decltype(problem)>>(r),
+                                            name.empty() ? r.kind : name);
+            });
           },
           nb::arg("residual"), nb::arg("name") = "")
       .def(
           "add_python_residual",
           [](PyProblem& p, int rows, nb::callable f, double weight, const std::string& name) {
-            const int n = p.problem.num_variables();
-            const int index = p.problem.add_residual(
-                rows, PythonTerm{p.python, p.python->callables.size(), rows, n, name}, weight,
-                name);
+            const int n = p.num_variables();
+            const int index = p.visit([&](auto& problem) {
+              constexpr int N = size_of<decltype(problem)>;
+              return problem.add_residual(
+                  rows, PythonTerm<N>{p.python, p.python->callables.size(), rows, n, name}, weight,
+                  name);
+            });
             p.python->callables.push_back(nb::borrow(f));
             return index;
           },
@@ -283,9 +341,12 @@ void bind_optim(nb::module_& m) {
       .def(
           "add_python_constraint",
           [](PyProblem& p, int rows, nb::callable f, const std::string& name) {
-            const int n = p.problem.num_variables();
-            const int index = p.problem.add_constraint(
-                rows, PythonTerm{p.python, p.python->callables.size(), rows, n, name}, name);
+            const int n = p.num_variables();
+            const int index = p.visit([&](auto& problem) {
+              constexpr int N = size_of<decltype(problem)>;
+              return problem.add_constraint(
+                  rows, PythonTerm<N>{p.python, p.python->callables.size(), rows, n, name}, name);
+            });
             p.python->callables.push_back(nb::borrow(f));
             return index;
           },
@@ -293,48 +354,62 @@ void bind_optim(nb::module_& m) {
       .def(
           "set_bounds",
           [](PyProblem& p, const VectorArg& lower, const VectorArg& upper) {
-            check_size(lower, p.problem.num_variables(), "Problem.set_bounds: lower");
-            check_size(upper, p.problem.num_variables(), "Problem.set_bounds: upper");
+            check_size(lower, p.num_variables(), "Problem.set_bounds: lower");
+            check_size(upper, p.num_variables(), "Problem.set_bounds: upper");
             if (lower.hasNaN() || upper.hasNaN() || (lower.array() > upper.array()).any())
               throw std::invalid_argument(
                   "Problem.set_bounds: bounds contain NaN or a lower bound exceeds its upper");
-            p.problem.set_bounds(lower, upper);
+            p.visit([&](auto& problem) {
+              using V = optim::Vector<size_of<decltype(problem)>>;
+              problem.set_bounds(V(lower), V(upper));
+            });
           },
           nb::arg("lower"), nb::arg("upper"))
       .def(
           "cost",
           [](PyProblem& p, const VectorArg& q) {
-            check_size(q, p.problem.num_variables(), "Problem.cost: q");
-            const double c = p.problem.cost(Eigen::VectorXd(q));
+            check_size(q, p.num_variables(), "Problem.cost: q");
+            const double c = p.visit([&](auto& problem) {
+              return problem.cost(optim::Vector<size_of<decltype(problem)>>(q));
+            });
             p.rethrow();
             return c;
           },
           nb::arg("q"));
 
-  nb::class_<DynSolver>(m, "Solver",
-                        "conga's Levenberg-Marquardt solver with box limits and augmented-"
-                        "Lagrangian equality constraints.")
+  nb::class_<PySolver>(m, "Solver",
+                       "conga's Levenberg-Marquardt solver with box limits and augmented-"
+                       "Lagrangian equality constraints.")
       .def(nb::init<const O&>(), nb::arg("options") = O{})
-      .def_prop_rw("options", &DynSolver::options, &DynSolver::set_options)
+      .def_rw("options", &PySolver::options)
       .def(
           "solve",
-          [](DynSolver& s, PyProblem& p, const VectorArg& q0) {
-            check_size(q0, p.problem.num_variables(), "Solver.solve: q0");
-            Eigen::VectorXd q = q0;
+          [](PySolver& s, PyProblem& p, const VectorArg& q0) {
+            check_size(q0, p.num_variables(), "Solver.solve: q0");
             S summary;
+            Eigen::VectorXd result;
+            const auto run = [&](auto& problem) {
+              constexpr int N = size_of<decltype(problem)>;
+              optim::Solver<N>& solver = s.template for_size<N>();
+              solver.set_options(s.options);
+              optim::Vector<N> q = q0;
+              solver.solve(problem, q, summary);
+              result = q;
+              s.multipliers = solver.multipliers();
+            };
             if (p.python->callables.empty()) {
               nb::gil_scoped_release release;
-              s.solve(p.problem, q, summary);
+              p.visit(run);
             } else {
-              s.solve(p.problem, q, summary);
+              p.visit(run);
               p.rethrow();
             }
-            return std::make_pair(q, summary);
+            return std::make_pair(result, summary);
           },
           nb::arg("problem"), nb::arg("q0"),
           "(q, summary). Without Python terms the solve runs without the GIL.")
-      .def_prop_ro("multipliers",
-                   [](const DynSolver& s) { return Eigen::VectorXd(s.multipliers()); });
+      .def_ro("multipliers", &PySolver::multipliers,
+              "The equality-constraint multipliers of the last solve.");
 }
 
 }  // namespace conga::python

@@ -5,6 +5,8 @@
 /// solver stops quickly without ever seeing a C++ exception; the binding re-raises it afterwards.
 #include <optional>
 #include <string>
+#include <utility>
+#include <variant>
 #include <vector>
 
 #include "common.hpp"
@@ -26,14 +28,36 @@ struct PythonTerms {
   }
 };
 
-/// The Python class `Problem`: the C++ problem and its Python terms (shared with the Ceres
-/// back-end's binding).
+/// The Python class `Problem`: the C++ problem and its Python terms. A problem of 7 or 14
+/// variables (one Panda, the dual-Panda rig) is conga's fixed-size Problem<7> / Problem<14>, as
+/// in the C++ experiments, so that it is solved by the same code with the same bits (both sizes
+/// are compiled in conga::precompiled); other sizes are Problem<Eigen::Dynamic>.
+using AnyProblem = std::variant<optim::Problem<Eigen::Dynamic>, optim::Problem<7>, optim::Problem<14>>;
+
 struct PyProblem {
-  explicit PyProblem(int n) : problem(n) {}
-  optim::Problem<Eigen::Dynamic> problem;
+  explicit PyProblem(int n) : problem(make(n)) {}
+  AnyProblem problem;
   std::shared_ptr<PythonTerms> python = std::make_shared<PythonTerms>();
 
   void rethrow() { python->rethrow(); }
+  [[nodiscard]] int num_variables() const {
+    return std::visit([](const auto& p) { return p.num_variables(); }, problem);
+  }
+  template <class F>
+  decltype(auto) visit(F&& f) {
+    return std::visit(std::forward<F>(f), problem);
+  }
+  template <class F>
+  decltype(auto) visit(F&& f) const {
+    return std::visit(std::forward<F>(f), problem);
+  }
+
+ private:
+  static AnyProblem make(int n) {
+    if (n == 7) return AnyProblem(std::in_place_index<1>, 7);
+    if (n == 14) return AnyProblem(std::in_place_index<2>, 14);
+    return AnyProblem(std::in_place_index<0>, n);
+  }
 };
 
 /// tp_traverse / tp_clear for a bound class T whose member `python` is a

@@ -361,19 +361,21 @@ int main(int argc, char** argv) {
                ws, cdts::Motion::relative, translator(0.0, 0.3, 0.0) * identity_motor<double>()));
 
   // ---- a solve ------------------------------------------------------------------------------
-  optim::Problem<> problem(14);
+  // 14 variables: the fixed-size problem and solver, as the C++ experiments (and the Python
+  // Problem(14)) use them.
+  optim::Problem<14> problem;
   problem.add_constraint(cdts::EndEffectorDistanceResidual<double, 7, 7>(ws, 0.3));
-  problem.add_residual(optim::JointChangeResidual<Eigen::Dynamic>(Eigen::VectorXd(q)), 1.0);
+  problem.add_residual(optim::JointChangeResidual<14>(q), 1.0);
   problem.set_bounds(ws->system().lower_limits(), ws->system().upper_limits());
-  optim::Solver<> solver;
-  Eigen::VectorXd qs = q;
+  optim::Solver<14> solver;
+  Eigen::Matrix<double, 14, 1> qs = q;
   const optim::Summary summary = solver.solve(problem, qs);
   put("solve_q", qs);
   const double cost = summary.final_cost;
   put("solve_cost", &cost, 1);
 #if defined(CONGA_PYTHON_CERES)
   {
-    Eigen::VectorXd qc = q;
+    Eigen::Matrix<double, 14, 1> qc = q;
     const optim::Summary s = optim::solve_with_ceres(problem, qc);
     put("ceres_q", qc);
     const double figures[] = {s.final_cost, static_cast<double>(s.status)};

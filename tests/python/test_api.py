@@ -138,6 +138,29 @@ def test_python_callable_terms_solve():
     assert math.isclose(problem.cost(q), summary.final_cost, abs_tol=1e-20)
 
 
+@pytest.mark.parametrize("n", [1, 7, 14, 20])
+def test_problem_of_every_size(n):
+    """7 and 14 variables run conga's fixed-size Problem/Solver (as the C++ experiments do),
+    other sizes the run-time sized one: the same API and results either way."""
+    target = np.linspace(-0.5, 0.5, n)
+    problem = conga.Problem(n)
+    problem.add_residual(conga.joint_change_residual(target), 2.0)
+    problem.add_python_constraint(
+        1, lambda q, j: (np.array([q.sum() - 1.0]), np.ones((1, n))) if j
+        else np.array([q.sum() - 1.0]))
+    problem.set_bounds(np.full(n, -1.0), np.full(n, 1.0))
+    assert problem.num_variables == n and problem.num_residual_rows == n
+    assert problem.num_constraint_rows == 1
+    solver = conga.Solver()
+    solver.options.max_iterations = 100
+    q, summary = solver.solve(problem, np.zeros(n))
+    assert summary.success(), summary
+    assert np.allclose(q, target + (1.0 - target.sum()) / n, atol=1e-8)
+    assert solver.multipliers.shape == (1,)
+    with pytest.raises(ValueError, match="%d values" % n):
+        solver.solve(problem, np.zeros(n + 1))
+
+
 def test_mixed_cdts_and_python_terms(rig):
     ws = conga.DualArmWorkspace(rig.arm1, rig.arm2)
     q0 = np.concatenate([conga.franka_panda_home()] * 2)
