@@ -118,7 +118,7 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/_core.pyi DESTINATION conga COMPONENT 
 
 # A small C++ program printing the same quantities as the bindings with every bit (hex floats);
 # tests/python compares against it. Built beside the extension, never installed.
-add_executable(conga_python_reference src/reference.cpp)
+add_executable(conga_python_reference src/reference.cpp src/reference_sim.cpp)
 target_link_libraries(conga_python_reference PRIVATE ${conga_python_precompiled}
                                                      ${conga_python_sim})
 target_compile_options(conga_python_reference PRIVATE -Wall -Wextra -Wpedantic -Werror)

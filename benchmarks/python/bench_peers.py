@@ -1,13 +1,17 @@
 """Per-call times of the Python peers on the same Panda calls as bench_python.py.
 
     python3 -m venv /tmp/peers && /tmp/peers/bin/pip install numpy pin dqrobotics pygafro
-    /tmp/peers/bin/python benchmarks/python/bench_peers.py
+    /tmp/peers/bin/python benchmarks/python/bench_peers.py            # a Markdown table
+    /tmp/peers/bin/python benchmarks/python/bench_peers.py --json pinocchio pygafro
 
+bench_python.py imports run() or calls this script with --json (what it prints in its table).
 Each peer with its own Panda model (Pinocchio from robots/franka_panda/panda.urdf, DQ Robotics'
 FrankaEmikaPandaRobot, pygafro's FrankaEmikaRobot); a peer that does not import is listed as
-missing. Prints one Markdown row per peer: FK, FK + Jacobian, relative + absolute Jacobians (DQ
-Robotics' cooperative dual task-space), inverse dynamics.
+missing. Calls: FK, FK + Jacobian, relative + absolute Jacobians (DQ Robotics' cooperative dual
+task-space), inverse dynamics.
 """
+import json
+import sys
 import os
 import timeit
 
@@ -75,18 +79,41 @@ def pygafro():
             us(lambda: robot.getJointTorques(Q, np.zeros(7), np.zeros(7))))
 
 
+KEYS = ["fk", "fk_jacobian", "relative_absolute_jacobians", "rnea"]
+RUNNERS = {"pinocchio": pinocchio, "dqrobotics": dqrobotics, "pygafro": pygafro}
+
+
+def run(name):
+    """{call: us} of one peer (calls it lacks left out). ImportError when it is missing."""
+    try:
+        times = RUNNERS[name]()
+    except ImportError:
+        raise
+    except Exception as error:  # an incompatible peer counts as missing
+        raise ImportError("%s: %s" % (name, error)) from error
+    return {k: t for k, t in zip(KEYS, times) if t is not None}
+
+
 def main():
+    if len(sys.argv) > 1 and sys.argv[1] == "--json":
+        out = {}
+        for name in sys.argv[2:] or list(RUNNERS):
+            try:
+                out[name] = run(name)
+            except ImportError:
+                pass
+        print(json.dumps(out))
+        return
     print("| peer | FK [us] | FK + Jacobian [us] | relative + absolute Jacobians [us] | "
           "inverse dynamics [us] |")
     print("|---|---|---|---|---|")
-    for name, run in [("pinocchio (pin)", pinocchio), ("dqrobotics", dqrobotics),
-                      ("pygafro", pygafro)]:
+    for name in RUNNERS:
         try:
-            times = run()
-        except Exception as error:  # a missing or incompatible peer: say so, keep going
-            print("| %s | missing: %s | | | |" % (name, type(error).__name__))
+            times = run(name)
+        except ImportError as error:
+            print("| %s | missing: %s | | | |" % (name, error))
             continue
-        print("| %s | %s |" % (name, " | ".join(fmt(t) for t in times)))
+        print("| %s | %s |" % (name, " | ".join(fmt(times.get(k)) for k in KEYS)))
     print("load average: %s" % (os.getloadavg(),))
 
 

@@ -1,23 +1,34 @@
-"""Per-call overhead and batch throughput of the Python bindings, beside the C++ calls.
+"""conga from Python beside the same calls in C++ and beside the Python peers: one table.
 
-    build/python-venv/bin/python benchmarks/python/bench_python.py
+    build/python-venv/bin/python benchmarks/python/bench_python.py [--peers-python PYTHON]
 
-Prints a Markdown table. The C++ column comes from `conga_python_reference --time` (the same
-calls in a C++ loop, same machine, same build). Peers (pinocchio `pin`, `dqrobotics`,
-`pygafro`) are timed when importable in the running interpreter, and shown as "-" otherwise.
+(after `scripts/test_python.sh`, which builds the extension and the C++ timing program; about
+a minute). Columns: the C++ call (`conga_python_reference --time`: the same calls in a C++
+loop, same build), the call from Python, the difference (the binding's overhead), and the peers
+pinocchio (`pin`), dqrobotics and pygafro, each on its own Panda model. A peer is timed in this
+interpreter when it imports here, else in `--peers-python` (an interpreter with them installed,
+e.g. `python3 -m venv /tmp/peers && /tmp/peers/bin/pip install numpy pin dqrobotics pygafro`)
+by benchmarks/python/bench_peers.py, else shown as "-". Below the table: batch FK + Jacobian
+throughput per core, and the load average (the figures mean little on a busy machine).
 """
+import argparse
 import glob
+import json
 import os
 import subprocess
 import sys
-import time
 import timeit
 
 import numpy as np
 
 import conga
 
-REPO = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+HERE = os.path.dirname(os.path.abspath(__file__))
+REPO = os.path.dirname(os.path.dirname(HERE))
+CALLS = [("fk", "FK"), ("fk_jacobian", "FK + Jacobian"),
+         ("relative_absolute_jacobians", "relative + absolute Jacobians"),
+         ("rnea", "inverse dynamics (RNEA)")]
+PEERS = ["pinocchio", "dqrobotics", "pygafro"]
 
 
 def per_call_us(f, number=20000):
@@ -35,49 +46,98 @@ def cpp_times():
     return {name: float(ns) / 1000.0 for name, ns in (line.split() for line in out.splitlines())}
 
 
-def main():
+def conga_times():
     panda = conga.franka_panda()
-    q = conga.franka_panda_home()
+    # Two configurations used in turn, as the C++ loop changes q between calls: the CDTS
+    # workspace caches its kinematics for an unchanged q.
+    qa = conga.franka_panda_home()
+    qb = qa.copy()
+    qb[0] += 1e-9
     rig = conga.dual_panda_rig()
     ws = conga.DualArmWorkspace(rig.arm1, rig.arm2)
-    q2 = np.concatenate([q, q])
+    q2 = [np.concatenate([qa, qa]), np.concatenate([qb, qa])]
     model = conga.DynamicsModel(rig.arm1)
     zero = np.zeros(7)
+    state = [0]
 
     def cdts_call():
-        ws.set_configuration(q2)
+        state[0] ^= 1
+        ws.set_configuration(q2[state[0]])
         ws.relative_motor_jacobian()
         ws.absolute_motor_jacobian()
 
-    python = {
-        "fk": per_call_us(lambda: panda.fk(q)),
-        "fk_jacobian": per_call_us(lambda: panda.fk_jacobian(q)),
+    return {
+        "fk": per_call_us(lambda: panda.fk(qa)),
+        "fk_jacobian": per_call_us(lambda: panda.fk_jacobian(qa)),
         "relative_absolute_jacobians": per_call_us(cdts_call),
-        "rnea": per_call_us(lambda: model.rnea(q, zero, zero)),
+        "rnea": per_call_us(lambda: model.rnea(qa, zero, zero)),
     }
-    baseline = per_call_us(lambda: conga.franka_panda_home(), number=50000)
-    cpp = cpp_times()
 
+
+def batch_rates(n=200000):
+    panda = conga.franka_panda()
     rng = np.random.default_rng(0)
-    n = 200000
     Q = rng.uniform(panda.lower_limits(), panda.upper_limits(), size=(n, 7))
-    batch = {}
+    rates = {}
     for threads in (1, 2):
         best = min(timeit.repeat(lambda: conga.fk_jacobian_batch(panda, Q, threads=threads),
                                  number=1, repeat=5))
-        batch[threads] = n / best / 1e6
+        rates[threads] = n / best / 1e6 / threads  # per core
+    return rates
 
-    print("| call | C++ [us] | Python [us] | overhead [us] |")
-    print("|---|---|---|---|")
-    for name, t in python.items():
-        c = cpp.get(name)
-        print("| %s | %s | %.2f | %s |" % (name, "%.3f" % c if c is not None else "-", t,
-                                           "%.2f" % (t - c) if c is not None else "-"))
+
+def peer_times(peers_python):
+    """{peer: {call: us}}: in this interpreter where a peer imports, else in peers_python."""
+    sys.path.insert(0, HERE)
+    import bench_peers
+
+    times, missing = {}, []
+    for name in PEERS:
+        try:
+            times[name] = bench_peers.run(name)
+        except ImportError:
+            missing.append(name)
+    if missing and peers_python:
+        out = subprocess.run([peers_python, os.path.join(HERE, "bench_peers.py"), "--json"] +
+                             missing, capture_output=True, text=True, timeout=90)
+        if out.returncode == 0:
+            times.update(json.loads(out.stdout))
+        else:
+            print("bench_python.py: %s failed: %s" % (peers_python, out.stderr.strip()[-300:]),
+                  file=sys.stderr)
+    return times
+
+
+def fmt(x, digits=2):
+    return "-" if x is None else "%.*f" % (digits, x)
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--peers-python", help="an interpreter with pin, dqrobotics, pygafro")
+    args = parser.parse_args()
+    load_before = os.getloadavg()
+    cpp = cpp_times()
+    python = conga_times()
+    rates = batch_rates()
+    peers = peer_times(args.peers_python)
+
+    print("| call [us per call] | conga C++ | conga Python | overhead | %s |"
+          % " | ".join(PEERS))
+    print("|---|---|---|---|%s" % ("---|" * len(PEERS)))
+    for key, label in CALLS:
+        c, p = cpp.get(key), python[key]
+        row = [label, fmt(c, 3), fmt(p), fmt(p - c) if c is not None else "-"]
+        row += [fmt(peers.get(name, {}).get(key)) for name in PEERS]
+        print("| %s |" % " | ".join(row))
     print()
-    print("Python call returning a new 7-vector (franka_panda_home): %.2f us" % baseline)
-    for threads, rate in batch.items():
-        print("fk_jacobian_batch, %d thread(s): %.2f M configurations/s" % (threads, rate))
-    print("cpus: %d, load average: %s" % (os.cpu_count(), os.getloadavg()))
+    c = cpp.get("fk_jacobian")
+    print("fk_jacobian_batch: %.2f M configurations/s per core on 1 thread, %.2f per core on 2 "
+          "threads (the C++ call alone: %s M/s)"
+          % (rates[1], rates[2], fmt(1.0 / c if c else None)))
+    print("cpus: %d, load average before %s, after %s"
+          % (os.cpu_count(), tuple(round(x, 2) for x in load_before),
+             tuple(round(x, 2) for x in os.getloadavg())))
 
 
 if __name__ == "__main__":

@@ -57,11 +57,8 @@ struct GeometricJacobianKind {
 
 /// Motors (n, 8) and Jacobians (n, Kind::rows, dof) of every row of Q.
 template <class Kind>
-std::pair<OutArray, OutArray> jacobian_batch(const PyChain& c,
-                                             const BatchArray& Q,
-                                             JacobianFrame frame,
-                                             int threads,
-                                             const char* what) {
+std::pair<OutArray, OutArray> jacobian_batch(
+    const PyChain& c, const BatchArray& Q, JacobianFrame frame, int threads, const char* what) {
   return std::visit(
       [&](const auto& chain) {
         using C = std::decay_t<decltype(chain)>;
@@ -71,7 +68,8 @@ std::pair<OutArray, OutArray> jacobian_batch(const PyChain& c,
         const double* q = checked_batch(Q, dof, what);
         const std::size_t n = Q.shape(0);
         OutBuffer motors = new_array({n, 8});
-        OutBuffer jacobians = new_array({n, static_cast<std::size_t>(R), static_cast<std::size_t>(dof)});
+        OutBuffer jacobians =
+            new_array({n, static_cast<std::size_t>(R), static_cast<std::size_t>(dof)});
         parallel_for(n, threads, [&](std::size_t begin, std::size_t end) {
           typename Kind::template Matrix<C> J(R, dof);
           for (std::size_t i = begin; i < end; ++i) {

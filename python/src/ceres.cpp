@@ -57,8 +57,7 @@ void bind_ceres(nb::module_& m) {
           "solve",
           [](PyCeresSolver& s, PyProblem& p, const VectorArg& q0) {
             check_size(q0, p.num_variables(), "CeresSolver.solve: q0");
-            if (!q0.allFinite())
-              throw std::invalid_argument("CeresSolver.solve: q0 is not finite");
+            if (!q0.allFinite()) throw std::invalid_argument("CeresSolver.solve: q0 is not finite");
             if (s.ceres_options.max_outer_iterations < 1)
               throw std::invalid_argument("CeresSolver.solve: max_outer_iterations must be >= 1");
             ceres::Solver::Summary ceres_summary;

@@ -85,6 +85,74 @@ nb::object numpy_view(double* data, Py_ssize_t size, nb::handle owner) {
   return nb::steal(array);
 }
 
+namespace {
+
+/// A native-byte-order, aligned float64 array (what can be read in place).
+bool readable_doubles(PyArrayObject* a) {
+  return PyArray_TYPE(a) == NPY_DOUBLE && PyArray_ISALIGNED(a) && PyArray_ISNOTSWAPPED(a);
+}
+
+/// NumPy's conversion of anything array-like to an aligned float64 array of 1 to max_ndim
+/// dimensions (safe casts only: no complex or string to float). Null, with no Python error
+/// set, when it cannot.
+PyArrayObject* converted(PyObject* src, int max_ndim, int requirements) {
+  if (PyUnicode_Check(src) || PyBytes_Check(src)) return nullptr;
+  PyObject* out = PyArray_FromAny(src, PyArray_DescrFromType(NPY_DOUBLE), 1, max_ndim,
+                                  requirements | NPY_ARRAY_ALIGNED, nullptr);
+  if (out == nullptr) PyErr_Clear();
+  return reinterpret_cast<PyArrayObject*>(out);
+}
+
+}  // namespace
+
+bool vector_from_python(
+    PyObject* src, bool convert, const double** data, Py_ssize_t* size, PyObject** owner) noexcept {
+  PyArrayObject* a = nullptr;
+  if (PyArray_Check(src)) {
+    auto* in = reinterpret_cast<PyArrayObject*>(src);
+    if (PyArray_NDIM(in) == 1 && readable_doubles(in) &&
+        (PyArray_STRIDE(in, 0) == static_cast<npy_intp>(sizeof(double)) ||
+         PyArray_DIM(in, 0) <= 1)) {
+      Py_INCREF(src);
+      a = in;
+    }
+  }
+  if (a == nullptr) {
+    if (!convert) return false;
+    a = converted(src, 1, NPY_ARRAY_C_CONTIGUOUS);
+    if (a == nullptr) return false;
+  }
+  *data = static_cast<const double*>(PyArray_DATA(a));
+  *size = static_cast<Py_ssize_t>(PyArray_DIM(a, 0));
+  *owner = reinterpret_cast<PyObject*>(a);
+  return true;
+}
+
+bool array_from_python(PyObject* src, bool convert, ArrayView* view, PyObject** owner) noexcept {
+  PyArrayObject* a = nullptr;
+  if (PyArray_Check(src)) {
+    auto* in = reinterpret_cast<PyArrayObject*>(src);
+    if ((PyArray_NDIM(in) == 1 || PyArray_NDIM(in) == 2) && readable_doubles(in)) {
+      Py_INCREF(src);
+      a = in;
+    }
+  }
+  if (a == nullptr) {
+    if (!convert) return false;
+    a = converted(src, 2, 0);
+    if (a == nullptr) return false;
+  }
+  view->data = static_cast<const double*>(PyArray_DATA(a));
+  view->ndim = PyArray_NDIM(a);
+  for (int i = 0; i < view->ndim; ++i) {
+    view->shape[i] = static_cast<Py_ssize_t>(PyArray_DIM(a, i));
+    view->strides[i] =
+        static_cast<Py_ssize_t>(PyArray_STRIDE(a, i) / static_cast<npy_intp>(sizeof(double)));
+  }
+  *owner = reinterpret_cast<PyObject*>(a);
+  return true;
+}
+
 void init_numpy() {
   if (_import_array() < 0) throw nb::python_error();
 }

@@ -69,16 +69,29 @@ struct PyResidual {
   std::function<bool(const Eigen::VectorXd&, Eigen::Ref<Eigen::VectorXd>, Ref*)> evaluate;
 };
 
-/// Read-only 1-D float64 vector argument (type caster below): a contiguous float64 array is
-/// read in place; other dtypes, strided arrays, lists and tuples are converted once.
+/// Read-only 1-D float64 vector argument (type caster below): a float64 array with unit stride
+/// is read in place; other dtypes, strided arrays, lists and tuples are converted once (by
+/// NumPy, in the conversion pass of overload resolution).
 struct VectorArg : Eigen::Map<const Eigen::VectorXd> {
   using Base = Eigen::Map<const Eigen::VectorXd>;
   VectorArg() : Base(nullptr, 0) {}
-  using Array = nb::ndarray<const double, nb::ndim<1>, nb::c_contig, nb::device::cpu>;
-  explicit VectorArg(const Array& a)
-      : Base(a.data(), static_cast<Eigen::Index>(a.shape(0))), keep_alive(a) {}
-  Array keep_alive;  ///< the array the data belongs to (a converted copy is owned here)
+  VectorArg(const double* data, Eigen::Index size, nb::object owner)
+      : Base(data, size), keep_alive(std::move(owner)) {}
+  VectorArg(const VectorArg& other)
+      : Base(other.data(), other.size()), keep_alive(other.keep_alive) {}
+  VectorArg& operator=(const VectorArg& other) {
+    this->~VectorArg();
+    new (this) VectorArg(other);
+    return *this;
+  }
+  nb::object keep_alive;  ///< the array the data belongs to (a converted copy is owned here)
 };
+
+/// The caster's work (common.cpp, where NumPy's C API lives): on success *data and *size
+/// describe the vector and *owner holds a new reference to the array they belong to.
+/// Without `convert` only a 1-D aligned native float64 array with unit stride is accepted.
+bool vector_from_python(
+    PyObject* src, bool convert, const double** data, Py_ssize_t* size, PyObject** owner) noexcept;
 
 /// Throws std::invalid_argument (Python ValueError) unless v has `size` entries.
 void check_size(const VectorArg& v, Eigen::Index size, const char* what);
@@ -138,26 +151,17 @@ namespace nanobind::detail {
 
 template <>
 struct type_caster<conga::python::VectorArg> {
-  using Array = conga::python::VectorArg::Array;
   NB_TYPE_CASTER(conga::python::VectorArg, const_name("numpy.typing.ArrayLike"))
 
-  bool from_python(handle src, uint8_t flags, cleanup_list* cleanup) noexcept {
-    make_caster<Array> array;
-    object keep;
-    if (!array.from_python(src, flags, cleanup)) {
-      // Lists and tuples of numbers: through numpy.asarray, once.
-      if (!(flags & (uint8_t)cast_flags::convert) ||
-          !(PyList_Check(src.ptr()) || PyTuple_Check(src.ptr())))
-        return false;
-      try {
-        keep = module_::import_("numpy").attr("asarray")(src, "float64");
-      } catch (python_error&) {
-        return false;
-      }
-      if (!array.from_python(keep, flags, cleanup)) return false;
-    }
+  bool from_python(handle src, uint8_t flags, cleanup_list*) noexcept {
+    const double* data = nullptr;
+    Py_ssize_t size = 0;
+    PyObject* owner = nullptr;
+    if (!conga::python::vector_from_python(src.ptr(), (flags & (uint8_t)cast_flags::convert) != 0,
+                                           &data, &size, &owner))
+      return false;
     value.~Value();
-    new (&value) Value(array.value);
+    new (&value) Value(data, static_cast<Eigen::Index>(size), steal(owner));
     return true;
   }
   static handle from_cpp(const Value&, rv_policy, cleanup_list*) noexcept { return handle(); }

@@ -66,7 +66,8 @@ struct OcpPythonTerm {
     const auto call = [&](const nb::object& f, bool want_jacobian) {
       return f(node, Eigen::VectorXd(q), want_jacobian);
     };
-    if (J == nullptr) return evaluate_python_term(*terms, index, name, rows, kNq, call, value, nullptr);
+    if (J == nullptr)
+      return evaluate_python_term(*terms, index, name, rows, kNq, call, value, nullptr);
     PyResidual::Ref ref(*J);
     return evaluate_python_term(*terms, index, name, rows, kNq, call, value, &ref);
   }
@@ -114,7 +115,8 @@ std::vector<Control> controls_from(const PyOcp& p, const Eigen::MatrixXd& U, con
                                 std::to_string(U.cols()) + ")");
   if (!U.allFinite()) throw std::invalid_argument(std::string(where) + ": controls are not finite");
   std::vector<Control> out(static_cast<std::size_t>(U.rows()));
-  for (Eigen::Index k = 0; k < U.rows(); ++k) out[static_cast<std::size_t>(k)] = U.row(k).transpose();
+  for (Eigen::Index k = 0; k < U.rows(); ++k)
+    out[static_cast<std::size_t>(k)] = U.row(k).transpose();
   return out;
 }
 
@@ -190,7 +192,8 @@ void bind_ilqr(nb::module_& m) {
            "ValueError for dt <= 0 or not finite, or a negative horizon.")
       .def_prop_ro("horizon", [](const PyOcp& p) { return p.model.horizon(); })
       .def_prop_ro("dt", [](const PyOcp& p) { return p.model.double_integrator().dt; })
-      .def_prop_ro("configuration_size", [](const PyOcp& p) { return p.model.configuration_size(); })
+      .def_prop_ro("configuration_size",
+                   [](const PyOcp& p) { return p.model.configuration_size(); })
       .def_prop_ro("state_size", [](const PyOcp& p) { return p.model.state_size(); })
       .def_prop_ro("control_size", [](const PyOcp& p) { return p.model.control_size(); })
       .def_prop_ro("num_configuration_terms",
@@ -332,7 +335,8 @@ void bind_ilqr(nb::module_& m) {
             const State x = fixed<kNx>(x0, "IlqrSolver.solve: x0");
             S summary;
             std::vector<Control> warm;
-            if (controls.has_value()) warm = controls_from(p, *controls, "IlqrSolver.solve: controls");
+            if (controls.has_value())
+              warm = controls_from(p, *controls, "IlqrSolver.solve: controls");
             const auto run = [&] {
               if (controls.has_value())
                 s.solve(p.model, x, warm, summary);
@@ -387,8 +391,8 @@ void bind_ilqr(nb::module_& m) {
           "gains",
           [](const Solver& s) {
             const auto& K = s.gains();
-            OutBuffer out = new_array({K.size(), static_cast<std::size_t>(kNu),
-                                       static_cast<std::size_t>(kNx)});
+            OutBuffer out =
+                new_array({K.size(), static_cast<std::size_t>(kNu), static_cast<std::size_t>(kNx)});
             for (std::size_t k = 0; k < K.size(); ++k)
               Eigen::Map<Eigen::Matrix<double, kNu, kNx, Eigen::RowMajor>>(out.data +
                                                                            k * kNu * kNx) = K[k];

@@ -176,7 +176,7 @@ void bind_kinematics(nb::module_& m) {
               check_q(x, q, "Chain.fk_jacobian");
               typename std::decay_t<decltype(x)>::MotorJacobian J(8, x.dof());
               const Motor<double> M = x.end_effector(q, &J);
-              return std::make_pair(M, Eigen::MatrixXd(J));
+              return std::make_pair(M, numpy_of(J));
             });
           },
           nb::arg("q"), "(M, dM/dq): the motor and its analytic Jacobian, 8 x dof, in one pass.")
@@ -187,7 +187,7 @@ void bind_kinematics(nb::module_& m) {
               check_q(x, q, "Chain.fk_geometric");
               typename std::decay_t<decltype(x)>::GeometricJacobian J(6, x.dof());
               const Motor<double> M = x.end_effector(q, &J, frame);
-              return std::make_pair(M, Eigen::MatrixXd(J));
+              return std::make_pair(M, numpy_of(J));
             });
           },
           nb::arg("q"), nb::arg("frame") = JacobianFrame::world_aligned,
@@ -197,7 +197,7 @@ void bind_kinematics(nb::module_& m) {
           [](const PyChain& c, const VectorArg& q) {
             return visit(c, [&](auto& x) {
               check_q(x, q, "Chain.motor_jacobian");
-              return Eigen::MatrixXd(x.motor_jacobian(q));
+              return numpy_of(x.motor_jacobian(q));
             });
           },
           nb::arg("q"), "dM/dq, 8 x dof.")
@@ -206,7 +206,7 @@ void bind_kinematics(nb::module_& m) {
           [](const PyChain& c, const VectorArg& q, JacobianFrame frame) {
             return visit(c, [&](auto& x) {
               check_q(x, q, "Chain.geometric_jacobian");
-              return Eigen::MatrixXd(x.geometric_jacobian(q, frame));
+              return numpy_of(x.geometric_jacobian(q, frame));
             });
           },
           nb::arg("q"), nb::arg("frame") = JacobianFrame::world_aligned)
@@ -237,7 +237,7 @@ void bind_kinematics(nb::module_& m) {
               check_q(x, q, "Chain.frame_jacobian");
               typename std::decay_t<decltype(x)>::GeometricJacobian J(6, x.dof());
               const Motor<double> M = x.frame_motor(q, name, &J, f);
-              return std::make_pair(M, Eigen::MatrixXd(J));
+              return std::make_pair(M, numpy_of(J));
             });
           },
           nb::arg("q"), nb::arg("frame"), nb::arg("jacobian_frame") = JacobianFrame::world_aligned,

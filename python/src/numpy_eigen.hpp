@@ -19,10 +19,35 @@ nanobind::object numpy_view(double* data, Py_ssize_t size, nanobind::handle owne
 /// Loads NumPy's C API (module initialisation).
 void init_numpy();
 
+/// A float64 array view for the Eigen caster: 1-D or 2-D, strides in elements. Filled by
+/// array_from_python (common.cpp): without `convert` only an aligned native float64 array is
+/// taken (any strides); with it, lists, tuples and other dtypes are converted by NumPy. On
+/// success *owner holds a new reference to the array the view belongs to.
+struct ArrayView {
+  const double* data = nullptr;
+  int ndim = 0;
+  Py_ssize_t shape[2] = {0, 0};
+  Py_ssize_t strides[2] = {0, 0};
+};
+bool array_from_python(PyObject* src, bool convert, ArrayView* view, PyObject** owner) noexcept;
+
 /// A NumPy array made on the C++ side (the stubs call it an NDArray of float64).
 struct NumpyArray {
   nanobind::object object;
 };
+
+/// A new 2-D float64 NumPy array (C order) holding a copy of m: one allocation, by NumPy.
+template <class Derived>
+NumpyArray numpy_of(const Eigen::MatrixBase<Derived>& m) {
+  const Py_ssize_t shape[2] = {static_cast<Py_ssize_t>(m.rows()),
+                               static_cast<Py_ssize_t>(m.cols())};
+  double* data = nullptr;
+  NumpyArray out{new_numpy(2, shape, &data)};
+  Eigen::Map<Eigen::Matrix<double, Derived::RowsAtCompileTime, Derived::ColsAtCompileTime,
+                           (Derived::ColsAtCompileTime == 1 ? Eigen::ColMajor : Eigen::RowMajor)>>(
+      data, m.rows(), m.cols()) = m;
+  return out;
+}
 
 }  // namespace conga::python
 
@@ -44,41 +69,32 @@ struct type_caster<Eigen::Matrix<Scalar, Rows, Cols, Options, MaxRows, MaxCols>>
   static constexpr bool is_vector = Cols == 1;
   NB_TYPE_CASTER(Matrix, const_name("numpy.typing.NDArray[numpy.float64]"))
 
-  bool from_python(handle src, uint8_t flags, cleanup_list* cleanup) noexcept {
-    using Array = ndarray<const double, device::cpu>;
-    make_caster<Array> array;
-    object converted;
-    if (!array.from_python(src, flags, cleanup)) {
-      if (!(flags & (uint8_t)cast_flags::convert) ||
-          !(PyList_Check(src.ptr()) || PyTuple_Check(src.ptr())))
-        return false;
-      try {
-        converted = module_::import_("numpy").attr("asarray")(src, "float64");
-      } catch (python_error&) {
-        return false;
-      }
-      if (!array.from_python(converted, flags, cleanup)) return false;
-    }
-    const Array& a = array.value;
+  bool from_python(handle src, uint8_t flags, cleanup_list*) noexcept {
+    conga::python::ArrayView a;
+    PyObject* owner = nullptr;
+    if (!conga::python::array_from_python(src.ptr(), (flags & (uint8_t)cast_flags::convert) != 0,
+                                          &a, &owner))
+      return false;
+    const object keep = steal(owner);
     Eigen::Index rows, cols;
-    int64_t stride_r, stride_c;
-    if (a.ndim() == 1 && is_vector) {
-      rows = static_cast<Eigen::Index>(a.shape(0));
+    Py_ssize_t stride_r, stride_c;
+    if (a.ndim == 1 && is_vector) {
+      rows = static_cast<Eigen::Index>(a.shape[0]);
       cols = 1;
-      stride_r = a.stride(0);
+      stride_r = a.strides[0];
       stride_c = 0;
-    } else if (a.ndim() == 2) {
-      rows = static_cast<Eigen::Index>(a.shape(0));
-      cols = static_cast<Eigen::Index>(a.shape(1));
-      stride_r = a.stride(0);
-      stride_c = a.stride(1);
+    } else if (a.ndim == 2) {
+      rows = static_cast<Eigen::Index>(a.shape[0]);
+      cols = static_cast<Eigen::Index>(a.shape[1]);
+      stride_r = a.strides[0];
+      stride_c = a.strides[1];
     } else {
       return false;
     }
     if ((Rows != Eigen::Dynamic && rows != Rows) || (Cols != Eigen::Dynamic && cols != Cols))
       return false;
     value.resize(rows, cols);
-    const double* p = a.data();
+    const double* p = a.data;
     for (Eigen::Index i = 0; i < rows; ++i)
       for (Eigen::Index j = 0; j < cols; ++j) value(i, j) = p[i * stride_r + j * stride_c];
     return true;

@@ -61,7 +61,8 @@ struct PythonTerm {
     const auto call = [&](const nb::object& f, bool want_jacobian) {
       return f(Eigen::VectorXd(q), want_jacobian);
     };
-    if (J == nullptr) return evaluate_python_term(*terms, index, name, rows, n, call, value, nullptr);
+    if (J == nullptr)
+      return evaluate_python_term(*terms, index, name, rows, n, call, value, nullptr);
     PyResidual::Ref ref(*J);
     return evaluate_python_term(*terms, index, name, rows, n, call, value, &ref);
   }
@@ -82,7 +83,9 @@ struct ResidualTerm {
   std::function<bool(const Eigen::VectorXd&, Eigen::Ref<Eigen::VectorXd>, PyResidual::Ref*)> fn;
   mutable Eigen::VectorXd q_dynamic;
 
-  bool operator()(const optim::Vector<N>& q, optim::ValueRef value, optim::JacobianRef<N>* J) const {
+  bool operator()(const optim::Vector<N>& q,
+                  optim::ValueRef value,
+                  optim::JacobianRef<N>* J) const {
     const Eigen::VectorXd* qv = nullptr;
     if constexpr (N == Eigen::Dynamic) {
       qv = &q;

@@ -32,7 +32,8 @@ struct PythonTerms {
 /// variables (one Panda, the dual-Panda rig) is conga's fixed-size Problem<7> / Problem<14>, as
 /// in the C++ experiments, so that it is solved by the same code with the same bits (both sizes
 /// are compiled in conga::precompiled); other sizes are Problem<Eigen::Dynamic>.
-using AnyProblem = std::variant<optim::Problem<Eigen::Dynamic>, optim::Problem<7>, optim::Problem<14>>;
+using AnyProblem =
+    std::variant<optim::Problem<Eigen::Dynamic>, optim::Problem<7>, optim::Problem<14>>;
 
 struct PyProblem {
   explicit PyProblem(int n) : problem(make(n)) {}

@@ -56,13 +56,16 @@ bool fits(const Dense<double>& X) {
 /// whose blades hold all of X's).
 void add_primitive(r::Scene& s, const Dense<double>& X, const std::optional<VectorArg>& color) {
   const char* who = "Scene.add";
-  if (fits<masks::point>(X)) return s.add(X.eval<masks::point>(), color_of(color, r::colors::point, who));
+  if (fits<masks::point>(X))
+    return s.add(X.eval<masks::point>(), color_of(color, r::colors::point, who));
   if (fits<masks::point_pair>(X))
     return s.add(X.eval<masks::point_pair>(), color_of(color, r::colors::point_pair, who));
-  if (fits<masks::line>(X)) return s.add(X.eval<masks::line>(), color_of(color, r::colors::line, who));
+  if (fits<masks::line>(X))
+    return s.add(X.eval<masks::line>(), color_of(color, r::colors::line, who));
   if (fits<masks::circle>(X))
     return s.add(X.eval<masks::circle>(), color_of(color, r::colors::circle, who));
-  if (fits<masks::plane>(X)) return s.add(X.eval<masks::plane>(), color_of(color, r::colors::plane, who));
+  if (fits<masks::plane>(X))
+    return s.add(X.eval<masks::plane>(), color_of(color, r::colors::plane, who));
   if (fits<masks::sphere>(X))
     return s.add(X.eval<masks::sphere>(), color_of(color, r::colors::sphere, who));
   throw std::invalid_argument(
@@ -81,13 +84,15 @@ nb::object to_numpy(r::Image&& image, int channels) {
   const std::size_t w = static_cast<std::size_t>(image.width);
   if (channels == 4) {
     auto* owned = new std::vector<std::uint8_t>(std::move(image.rgba));
-    nb::capsule owner(owned, [](void* p) noexcept { delete static_cast<std::vector<std::uint8_t>*>(p); });
+    nb::capsule owner(owned,
+                      [](void* p) noexcept { delete static_cast<std::vector<std::uint8_t>*>(p); });
     return nb::cast(ImageArray(owned->data(), {h, w, 4}, owner));
   }
   auto* rgb = new std::vector<std::uint8_t>(h * w * 3);
   for (std::size_t i = 0; i < h * w; ++i)
     std::memcpy(rgb->data() + 3 * i, image.rgba.data() + 4 * i, 3);
-  nb::capsule owner(rgb, [](void* p) noexcept { delete static_cast<std::vector<std::uint8_t>*>(p); });
+  nb::capsule owner(rgb,
+                    [](void* p) noexcept { delete static_cast<std::vector<std::uint8_t>*>(p); });
   return nb::cast(ImageArray(rgb->data(), {h, w, 3}, owner));
 }
 
@@ -160,7 +165,8 @@ void bind_render(nb::module_& m) {
       .def(
           "add_table",
           [](r::Scene& s, const VectorArg& center, const VectorArg& size, const Opt& color) {
-            s.add_table(vec3(center, "Scene.add_table: center"), vec3(size, "Scene.add_table: size"),
+            s.add_table(vec3(center, "Scene.add_table: center"),
+                        vec3(size, "Scene.add_table: size"),
                         color_of(color, r::colors::table, "Scene.add_table"));
           },
           nb::arg("center") = Eigen::Vector3d(0.0, 0.0, 0.5),
@@ -185,8 +191,8 @@ void bind_render(nb::module_& m) {
               r::add_robot(s, c, Q(q), style);
             });
           },
-          nb::arg("chain"), nb::arg("q"), nb::arg("color") = nb::none(),
-          nb::arg("name") = "robot", "The chain's capsules (the Panda's) at configuration q.")
+          nb::arg("chain"), nb::arg("q"), nb::arg("color") = nb::none(), nb::arg("name") = "robot",
+          "The chain's capsules (the Panda's) at configuration q.")
       .def(
           "add_rig",
           [](r::Scene& s, const PyRig& rig, const VectorArg& q) {
@@ -214,7 +220,8 @@ void bind_render(nb::module_& m) {
       .def(
           "add_point",
           [](r::Scene& s, const VectorArg& p, const Opt& color) {
-            s.add_point(vec3(p, "Scene.add_point"), color_of(color, r::colors::point, "Scene.add_point"));
+            s.add_point(vec3(p, "Scene.add_point"),
+                        color_of(color, r::colors::point, "Scene.add_point"));
           },
           nb::arg("position"), nb::arg("color") = nb::none())
       .def(
@@ -227,8 +234,8 @@ void bind_render(nb::module_& m) {
       .def(
           "add_capsule",
           [](r::Scene& s, const VectorArg& a, const VectorArg& b, double radius, const Opt& color) {
-            s.add_capsule(vec3(a, "Scene.add_capsule: p1"), vec3(b, "Scene.add_capsule: p2"), radius,
-                          color_of(color, r::colors::robot_final, "Scene.add_capsule"));
+            s.add_capsule(vec3(a, "Scene.add_capsule: p1"), vec3(b, "Scene.add_capsule: p2"),
+                          radius, color_of(color, r::colors::robot_final, "Scene.add_capsule"));
           },
           nb::arg("p1"), nb::arg("p2"), nb::arg("radius"), nb::arg("color") = nb::none())
       .def(
@@ -253,8 +260,9 @@ void bind_render(nb::module_& m) {
                         vec3(anchor, "Scene.add_plane: anchor"),
                         color_of(color, r::colors::plane, "Scene.add_plane"));
           },
-          nb::arg("normal"), nb::arg("distance"), nb::arg("anchor") = Eigen::Vector3d::Zero().eval(),
-          nb::arg("color") = nb::none(), "The plane n.x = distance, a translucent square.")
+          nb::arg("normal"), nb::arg("distance"),
+          nb::arg("anchor") = Eigen::Vector3d::Zero().eval(), nb::arg("color") = nb::none(),
+          "The plane n.x = distance, a translucent square.")
       .def(
           "add_sphere",
           [](r::Scene& s, const VectorArg& c, double radius, const Opt& color) {
@@ -319,9 +327,8 @@ void bind_render(nb::module_& m) {
       "read_png", [](const std::filesystem::path& path) { return to_numpy(r::read_png(path), 4); },
       nb::arg("path"), "Any PNG as an (H, W, 4) uint8 array. RenderError on failure.");
   m.def(
-      "render_backend_available",
-      [](r::Backend b) { return r::backend_compiled_in(b); }, nb::arg("backend"),
-      "True when this build has the back-end compiled in.");
+      "render_backend_available", [](r::Backend b) { return r::backend_compiled_in(b); },
+      nb::arg("backend"), "True when this build has the back-end compiled in.");
 }
 
 }  // namespace conga::python

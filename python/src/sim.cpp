@@ -77,8 +77,7 @@ PyRun run_loop(sim::Plant& plant,
                const sim::PlateBalanceSettings& settings,
                bool record) {
   const DualVector q0 = dual(q_start, "run_plate_balance: q_start", true);
-  if (!(settings.duration > 0.0) || !std::isfinite(settings.duration) ||
-      settings.duration > 3600.0)
+  if (!(settings.duration > 0.0) || !std::isfinite(settings.duration) || settings.duration > 3600.0)
     throw std::invalid_argument("run_plate_balance: settings.duration must be in (0, 3600] s");
   PyRun out;
   const std::size_t steps =
@@ -179,8 +178,8 @@ void bind_sim(nb::module_& m) {
                    [](const sim::Pose& p) { return Eigen::Matrix3d(p.orientation); })
       .def("__repr__", [](const sim::Pose& p) {
         char text[200];
-        std::snprintf(text, sizeof text, "conga.Pose(position=(%g, %g, %g), w=%g)",
-                      p.position.x(), p.position.y(), p.position.z(), p.orientation.w());
+        std::snprintf(text, sizeof text, "conga.Pose(position=(%g, %g, %g), w=%g)", p.position.x(),
+                      p.position.y(), p.position.z(), p.orientation.w());
         return std::string(text);
       });
   m.def("tilt_degrees", &sim::tilt_degrees, nb::arg("pose"),
@@ -200,8 +199,7 @@ void bind_sim(nb::module_& m) {
             if (!std::isfinite(start) || !std::isfinite(duration) || duration < 0.0)
               throw std::invalid_argument(
                   "Disturbance: start and duration must be finite, duration >= 0");
-            new (d) sim::Disturbance{target, start, duration,
-                                     vector3(force, "Disturbance: force"),
+            new (d) sim::Disturbance{target, start, duration, vector3(force, "Disturbance: force"),
                                      vector3(moment, "Disturbance: moment")};
           },
           nb::arg("target"), nb::arg("start"), nb::arg("duration"), nb::arg("force"),
@@ -211,7 +209,9 @@ void bind_sim(nb::module_& m) {
       .def_rw("duration", &sim::Disturbance::duration)
       .def_prop_rw(
           "force", [](const sim::Disturbance& d) { return d.force; },
-          [](sim::Disturbance& d, const VectorArg& f) { d.force = vector3(f, "Disturbance.force"); })
+          [](sim::Disturbance& d, const VectorArg& f) {
+            d.force = vector3(f, "Disturbance.force");
+          })
       .def_prop_rw(
           "moment", [](const sim::Disturbance& d) { return d.moment; },
           [](sim::Disturbance& d, const VectorArg& f) {
@@ -477,8 +477,8 @@ void bind_sim(nb::module_& m) {
       .def_rw("duration", &ST::duration)
       .def_prop_rw(
           "push", [](const ST& s) { return s.push; },
-          [](ST& s, std::optional<sim::Disturbance> d) { s.push = d; },
-          nb::arg("push").none(), "A Disturbance or None (an undisturbed run).")
+          [](ST& s, std::optional<sim::Disturbance> d) { s.push = d; }, nb::arg("push").none(),
+          "A Disturbance or None (an undisturbed run).")
       .def_rw("other_disturbances", &ST::other_disturbances)
       .def_rw("settle", &ST::settle)
       .def_rw("recovery", &ST::recovery)
@@ -524,8 +524,8 @@ void bind_sim(nb::module_& m) {
       .def_ro("tick_time", &PyRun::tick_time, "time of every MPC tick [s]")
       .def_ro("tick_solve_ms", &PyRun::tick_solve_ms, "wall time of every MPC solve [ms]");
 
-  m.def("run_plate_balance", &run_loop, nb::arg("plant"), nb::arg("controller"),
-        nb::arg("q_start"), nb::arg("settings") = ST{}, nb::arg("record") = false,
+  m.def("run_plate_balance", &run_loop, nb::arg("plant"), nb::arg("controller"), nb::arg("q_start"),
+        nb::arg("settings") = ST{}, nb::arg("record") = false,
         "Experiment D's closed loop: the plant stepped at its rate by the controller, with the "
         "settings' push, and the metrics its claims are judged by. Runs in C++ without the GIL; "
         "record=True also returns every sample as arrays.");
