@@ -77,11 +77,10 @@ struct TcpPosition {
       Eigen::Matrix<double, 6, 7> Jg;
       const Motor<double> M =
           arm.end_effector(q.segment<7>(offset), &Jg, JacobianFrame::world_aligned);
-      r.head<3>() = kinematics_detail::translation_of(M) - target;
+      r.head<3>() = conga::detail::translation_of(M) - target;
       J->middleCols<7>(offset) = Jg.topRows<3>();
     } else {
-      r.head<3>() =
-          kinematics_detail::translation_of(arm.end_effector(q.segment<7>(offset))) - target;
+      r.head<3>() = conga::detail::translation_of(arm.end_effector(q.segment<7>(offset))) - target;
     }
     return true;
   }
@@ -104,7 +103,7 @@ struct Reach {
 
   [[nodiscard]] const Chain<double, 7>& arm(int i) const { return i == 0 ? rig.arm1 : rig.arm2; }
   [[nodiscard]] Eigen::Vector3d tcp(int i, const Q& q) const {
-    return kinematics_detail::translation_of(arm(i).end_effector(q.segment<7>(7 * i)));
+    return conga::detail::translation_of(arm(i).end_effector(q.segment<7>(7 * i)));
   }
 
   [[nodiscard]] Model model(int horizon) const {

@@ -169,15 +169,16 @@ void solve_ceres_only(benchmark::State& state, Case (*make)()) {
   Q q = c.start;
   ceres::Problem problem;
   for (const Term<14>& term : c.problem.residual_terms())
-    problem.AddResidualBlock(new ceres_detail::TermCost<14>(term, 14, nullptr, nullptr), nullptr,
-                             q.data());
+    problem.AddResidualBlock(new conga::optim::detail::TermCost<14>(term, 14, nullptr, nullptr),
+                             nullptr, q.data());
   for (int i = 0; i < 14; ++i) {
     if (std::isfinite(c.problem.lower_bounds()[i]))
       problem.SetParameterLowerBound(q.data(), i, c.problem.lower_bounds()[i]);
     if (std::isfinite(c.problem.upper_bounds()[i]))
       problem.SetParameterUpperBound(q.data(), i, c.problem.upper_bounds()[i]);
   }
-  const ceres::Solver::Options options = ceres_detail::solver_options(Options{}, CeresOptions{});
+  const ceres::Solver::Options options =
+      conga::optim::detail::solver_options(Options{}, CeresOptions{});
   ceres::Solver::Summary ceres_summary;
   for (auto _ : state) {
     q = c.start;

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Cholesky>
+#include <cmath>
 #include <random>
 
 namespace {
@@ -65,6 +66,51 @@ TEST(Cholesky, RejectsIndefiniteSingularAndNonFinite) {
   EXPECT_FALSE(cholesky_factor(M, L, d));
   M(2, 2) = INFINITY;
   EXPECT_FALSE(cholesky_factor(M, L, d));
+}
+
+// Issue 15: the dynamics now use the library's one (right-looking) Cholesky. It performs the
+// operations of the left-looking form the dynamics had, in the same order, so the mass-matrix
+// factor and the solves keep their bits: checked here against that form, written out.
+TEST(Cholesky, SameBitsAsTheLeftLookingForm) {
+  std::mt19937 rng(93);
+  for (int trial = 0; trial < 50; ++trial) {
+    const Eigen::Matrix<double, 7, 7> M = random_spd<7>(rng, 7, 1e-3);
+    Eigen::Matrix<double, 7, 7> L_ref = Eigen::Matrix<double, 7, 7>::Zero();
+    Eigen::Matrix<double, 7, 1> inv_ref;
+    for (int j = 0; j < 7; ++j) {
+      double d = M(j, j);
+      for (int k = 0; k < j; ++k) d -= L_ref(j, k) * L_ref(j, k);
+      const double ljj = std::sqrt(d);
+      inv_ref[j] = 1.0 / ljj;
+      L_ref(j, j) = ljj;
+      for (int i = j + 1; i < 7; ++i) {
+        double s = M(i, j);
+        for (int k = 0; k < j; ++k) s -= L_ref(i, k) * L_ref(j, k);
+        L_ref(i, j) = s * inv_ref[j];
+      }
+    }
+    Eigen::Matrix<double, 7, 1> b;
+    for (int i = 0; i < 7; ++i) b[i] = std::normal_distribution<double>(0, 1)(rng);
+    Eigen::Matrix<double, 7, 1> x_ref = b;
+    for (int i = 0; i < 7; ++i) {
+      double s = x_ref[i];
+      for (int k = 0; k < i; ++k) s -= L_ref(i, k) * x_ref[k];
+      x_ref[i] = s * inv_ref[i];
+    }
+    for (int i = 6; i >= 0; --i) {
+      double s = x_ref[i];
+      for (int k = i + 1; k < 7; ++k) s -= L_ref(k, i) * x_ref[k];
+      x_ref[i] = s * inv_ref[i];
+    }
+    Eigen::Matrix<double, 7, 7> L = Eigen::Matrix<double, 7, 7>::Zero();
+    Eigen::Matrix<double, 7, 1> inv_diag, x = b;
+    ASSERT_TRUE(cholesky_factor(M, L, inv_diag));
+    cholesky_solve_in_place(L, inv_diag, x);
+    const Eigen::Matrix<double, 7, 7> L_lower = L.triangularView<Eigen::Lower>();
+    EXPECT_EQ(L_lower, L_ref);
+    EXPECT_EQ(inv_diag, inv_ref);
+    EXPECT_EQ(x, x_ref);
+  }
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
-// detail::sin_cos against the C library, in units in the last place.
-#include "conga/dynamics/sin_cos.hpp"
+// The library's sin/cos kernel (common/detail/sincos.hpp), as the dynamics use it, against
+// the C library, in units in the last place.
+#include "conga/common/detail/sincos.hpp"
 
 #include <gtest/gtest.h>
 
@@ -19,7 +20,7 @@ double ulps(double a, long double ref) {
 
 void expect_accurate(double x, double max_ulps) {
   double s = 0, c = 0;
-  conga::dynamics::detail::sin_cos(x, s, c);
+  conga::detail::sincos(x, s, c);
   const long double xs = x;
   EXPECT_LE(ulps(s, std::sin(xs)), max_ulps) << "sin(" << x << ")";
   EXPECT_LE(ulps(c, std::cos(xs)), max_ulps) << "cos(" << x << ")";
@@ -32,7 +33,7 @@ TEST(SinCos, WithinTwoUlpsOverTheJointRange) {
   for (int i = 0; i < 200000; ++i) {
     const double x = u(rng);
     double s, c;
-    conga::dynamics::detail::sin_cos(x, s, c);
+    conga::detail::sincos(x, s, c);
     worst_s = std::max(worst_s, ulps(s, std::sin(static_cast<long double>(x))));
     worst_c = std::max(worst_c, ulps(c, std::cos(static_cast<long double>(x))));
   }
@@ -53,23 +54,25 @@ TEST(SinCos, LargeArgumentsAndQuadrantBoundaries) {
 TEST(SinCos, SmallArgumentsAndSpecialValues) {
   for (double x : {0.0, -0.0, 1e-300, -1e-300, 1e-16, 1e-8, -1e-8, 1e-3}) expect_accurate(x, 1.0);
   double s, c;
-  conga::dynamics::detail::sin_cos(-0.0, s, c);
+  conga::detail::sincos(-0.0, s, c);
   EXPECT_EQ(c, 1.0);
   // Beyond 1e5 and for non-finite input the C library decides.
-  conga::dynamics::detail::sin_cos(1e10, s, c);
+  conga::detail::sincos(1e10, s, c);
   EXPECT_EQ(s, std::sin(1e10));
   EXPECT_EQ(c, std::cos(1e10));
-  conga::dynamics::detail::sin_cos(std::numeric_limits<double>::quiet_NaN(), s, c);
+  conga::detail::sincos(std::numeric_limits<double>::quiet_NaN(), s, c);
   EXPECT_TRUE(std::isnan(s) && std::isnan(c));
-  conga::dynamics::detail::sin_cos(INFINITY, s, c);
+  conga::detail::sincos(INFINITY, s, c);
   EXPECT_TRUE(std::isnan(s) && std::isnan(c));
 }
 
-TEST(SinCos, OtherScalarsUseTheStandardLibrary) {
+// float goes through the double kernel and is rounded once (the kinematics always did so; the
+// dynamics called std::sin(float) before the two kernels became one).
+TEST(SinCos, FloatIsTheDoubleKernelRounded) {
   float s, c;
-  conga::dynamics::detail::sin_cos(0.5f, s, c);
-  EXPECT_EQ(s, std::sin(0.5f));
-  EXPECT_EQ(c, std::cos(0.5f));
+  conga::detail::sincos(0.5f, s, c);
+  EXPECT_EQ(s, static_cast<float>(std::sin(0.5)));
+  EXPECT_EQ(c, static_cast<float>(std::cos(0.5)));
 }
 
 }  // namespace

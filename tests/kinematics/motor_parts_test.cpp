@@ -6,7 +6,7 @@
 #include <random>
 
 #include "conga/algebra/eigen.hpp"
-#include "conga/kinematics/scalar.hpp"
+#include "conga/common/detail/scalar.hpp"
 
 namespace conga {
 namespace {
@@ -18,16 +18,16 @@ TEST(MotorParts, RotationAndTranslationMatchToIsometry) {
     const Motor<double> M =
         motor(rotor(u(rng), u(rng), u(rng), 3 * u(rng)), u(rng), u(rng), u(rng));
     const Eigen::Isometry3d X = to_isometry(M);
-    EXPECT_LT((kinematics_detail::rotation_of(M) - X.linear()).norm(), 1e-15);
-    EXPECT_LT((kinematics_detail::translation_of(M) - X.translation()).norm(), 1e-15);
+    EXPECT_LT((conga::detail::rotation_of(M) - X.linear()).norm(), 1e-15);
+    EXPECT_LT((conga::detail::translation_of(M) - X.translation()).norm(), 1e-15);
     const Rotor<double> R = rotor_part(M);
-    EXPECT_EQ(as_eigen(kinematics_detail::motor_from(R)).head<4>(), as_eigen(R));
+    EXPECT_EQ(as_eigen(conga::detail::motor_from(R)).head<4>(), as_eigen(R));
   }
 }
 
 TEST(MotorParts, ValueOfArithmetic) {
-  EXPECT_EQ(kinematics_detail::value_of(2.5f), 2.5);
-  EXPECT_EQ(kinematics_detail::value_of(3), 3.0);
+  EXPECT_EQ(conga::detail::value_of(2.5f), 2.5);
+  EXPECT_EQ(conga::detail::value_of(3), 3.0);
 }
 
 }  // namespace

@@ -40,9 +40,9 @@ ChainDefinition<double> seven_joint_definition() {
 
 TEST(ScalarTypes, ValueOfJet) {
   Jet7 x(1.5, 2);
-  EXPECT_EQ(kinematics_detail::value_of(x), 1.5);
+  EXPECT_EQ(conga::detail::value_of(x), 1.5);
   ceres::Jet<Jet7, 2> nested(x);
-  EXPECT_EQ(kinematics_detail::value_of(nested), 1.5);
+  EXPECT_EQ(conga::detail::value_of(nested), 1.5);
 }
 
 TEST(ScalarTypes, FloatAgreesWithDouble) {
@@ -81,7 +81,7 @@ TEST(ScalarTypes, JetDerivativesEqualTheAnalyticJacobian) {
     Chain<Jet7, 7>::MotorJacobian Jj;
     const Motor<Jet7> Mj = chain_j.end_effector(qj, &Jj);
     // The Jet path takes sin/cos from the library (through Jet's own sin/cos), the double path
-    // from kinematics/impl/sincos.hpp; they differ by up to 2 ulp, which the 7 products carry
+    // from common/detail/sincos.hpp; they differ by up to 2 ulp, which the 7 products carry
     // to a few 1e-16: hence 1e-14 on values, not bit equality.
     for (int k = 0; k < 8; ++k) {
       EXPECT_NEAR(Mj[k].a, M[k], 1e-14);

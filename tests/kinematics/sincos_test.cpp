@@ -1,5 +1,5 @@
-// Tests of conga/kinematics/impl/sincos.hpp: our sin/cos kernel against std::sin/std::cos.
-#include "conga/kinematics/impl/sincos.hpp"
+// Tests of conga/kinematics/detail/sincos.hpp: our sin/cos kernel against std::sin/std::cos.
+#include "conga/common/detail/sincos.hpp"
 
 #include <gtest/gtest.h>
 
@@ -26,7 +26,7 @@ TEST(Sincos, WithinTwoUlpOfTheLibraryOnJointRanges) {
   for (int i = 0; i < 200000; ++i) {
     const double x = u(rng);
     double s, c;
-    kinematics_detail::sincos(x, s, c);
+    conga::detail::sincos(x, s, c);
     worst_s = std::max(worst_s, std::abs(s - std::sin(x)));
     worst_c = std::max(worst_c, std::abs(c - std::cos(x)));
     EXPECT_LE(ulps(s, std::sin(x)), 2.0) << x;
@@ -43,15 +43,15 @@ TEST(Sincos, QuadrantBoundariesAndSmallAngles) {
     for (double d : {0.0, 1e-300, 1e-17, 1e-12, -1e-9, 1e-6}) {
       const double x = k * pi / 4 + d;
       double s, c;
-      kinematics_detail::sincos(x, s, c);
+      conga::detail::sincos(x, s, c);
       EXPECT_NEAR(s, std::sin(x), 2.3e-16) << x;
       EXPECT_NEAR(c, std::cos(x), 2.3e-16) << x;
     }
   double s, c;
-  kinematics_detail::sincos(0.0, s, c);
+  conga::detail::sincos(0.0, s, c);
   EXPECT_EQ(s, 0.0);
   EXPECT_EQ(c, 1.0);
-  kinematics_detail::sincos(1e-200, s, c);
+  conga::detail::sincos(1e-200, s, c);
   EXPECT_EQ(s, 1e-200);
   EXPECT_EQ(c, 1.0);
 }
@@ -59,7 +59,7 @@ TEST(Sincos, QuadrantBoundariesAndSmallAngles) {
 TEST(Sincos, LargeAndNonFiniteArgumentsFallBack) {
   for (double x : {524287.9, 524288.1, -1e6, 1e12, 1e300}) {
     double s, c;
-    kinematics_detail::sincos(x, s, c);
+    conga::detail::sincos(x, s, c);
     EXPECT_NEAR(s, std::sin(x), 1e-9) << x;
     EXPECT_NEAR(c, std::cos(x), 1e-9) << x;
   }
@@ -67,7 +67,7 @@ TEST(Sincos, LargeAndNonFiniteArgumentsFallBack) {
        {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity(),
         -std::numeric_limits<double>::infinity()}) {
     double s = 0, c = 0;
-    kinematics_detail::sincos(x, s, c);
+    conga::detail::sincos(x, s, c);
     EXPECT_TRUE(std::isnan(s) && std::isnan(c)) << x;
   }
 }
@@ -76,10 +76,10 @@ TEST(Sincos, BatchEqualsSingleCallsAndFixesUpLargeAngles) {
   Eigen::VectorXd q(6);
   q << 0.3, -2.9, 1e7, std::numeric_limits<double>::quiet_NaN(), 5.0, -1e-300;
   double s[6], c[6];
-  kinematics_detail::sincos_all(q, 6, 0.5, s, c);
+  conga::detail::sincos_all(q, 6, 0.5, s, c);
   for (int i = 0; i < 6; ++i) {
     double si, ci;
-    kinematics_detail::sincos(0.5 * q[i], si, ci);
+    conga::detail::sincos(0.5 * q[i], si, ci);
     if (std::isnan(q[i])) {
       EXPECT_TRUE(std::isnan(s[i]) && std::isnan(c[i]));
     } else {
@@ -92,7 +92,7 @@ TEST(Sincos, BatchEqualsSingleCallsAndFixesUpLargeAngles) {
 
 TEST(Sincos, Float) {
   float s, c;
-  kinematics_detail::sincos(0.7f, s, c);
+  conga::detail::sincos(0.7f, s, c);
   EXPECT_FLOAT_EQ(s, std::sin(0.7f));
   EXPECT_FLOAT_EQ(c, std::cos(0.7f));
 }

@@ -23,7 +23,7 @@ TEST(Twist, DerivativeOfAKnownMotionGivesItsTwist) {
   for (int trial = 0; trial < 50; ++trial) {
     const Motor<double> M0 = test::random_motor(rng, 1.0);
     const Eigen::Vector3d v = test::random_unit(rng) * 0.7, w = test::random_unit(rng) * 1.3;
-    const Eigen::Vector3d p = kinematics_detail::translation_of(M0);
+    const Eigen::Vector3d p = conga::detail::translation_of(M0);
     const auto path = [&](double t) {
       const Motor<double> R = motor(rotor(w[0], w[1], w[2], w.norm() * t), 0.0, 0.0, 0.0);
       const Motor<double> rotated = R * rotor_part(M0);  // rotation about the frame origin
@@ -37,7 +37,7 @@ TEST(Twist, DerivativeOfAKnownMotionGivesItsTwist) {
         twist_from_motor_derivative(M0, dM, JacobianFrame::world_aligned);
     EXPECT_LT((world.head<3>() - v).norm(), 1e-8);
     EXPECT_LT((world.tail<3>() - w).norm(), 1e-8);
-    const Eigen::Matrix3d R0 = kinematics_detail::rotation_of(M0);
+    const Eigen::Matrix3d R0 = conga::detail::rotation_of(M0);
     const Eigen::Matrix<double, 6, 1> body =
         twist_from_motor_derivative(M0, dM, JacobianFrame::body);
     EXPECT_LT((body.head<3>() - R0.transpose() * v).norm(), 1e-8);

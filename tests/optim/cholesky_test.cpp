@@ -1,6 +1,6 @@
-// conga/optim/detail/cholesky.hpp: the in-place factor equals Eigen's LLT factor, solves to
-// rounding, and refuses matrices that are not positive definite.
-#include "conga/optim/detail/cholesky.hpp"
+// conga/common/detail/cholesky.hpp (the solver's systems): the in-place factor equals Eigen's LLT
+// factor, solves to rounding, and refuses matrices that are not positive definite.
+#include "conga/common/detail/cholesky.hpp"
 
 #include <gtest/gtest.h>
 
@@ -8,7 +8,7 @@
 #include <limits>
 #include <random>
 
-namespace conga::optim::detail {
+namespace conga::detail {
 namespace {
 
 template <class Matrix>
@@ -67,4 +67,4 @@ TEST(Cholesky, RefusesIndefiniteAndNonFinite) {
 }
 
 }  // namespace
-}  // namespace conga::optim::detail
+}  // namespace conga::detail

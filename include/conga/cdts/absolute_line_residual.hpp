@@ -29,7 +29,7 @@ class AbsoluteLineResidual
                        const Multivector<T, Primitive>& line,
                        Chart absolute_chart = Chart::decoupled)
       : Base(std::move(workspace)), line_(line), chart_(absolute_chart) {
-    residual_detail::check_argument(line, "AbsoluteLineResidual", "the line");
+    detail::check_argument(line, "AbsoluteLineResidual", "the line");
   }
 
   template <class R, class J>
@@ -53,7 +53,7 @@ class AbsoluteLineResidual
     }
     const auto Y_t = apply(ws.absolute_translator(chart_), line_);
     const auto Y_a = apply(ws.absolute_motor(chart_), line_);
-    residual_detail::write_value(r, Multivector<T, blades>(commutator(Y_t, Y_a)));
+    detail::write_value(r, Multivector<T, blades>(commutator(Y_t, Y_a)));
   }
 
  private:

@@ -31,20 +31,19 @@ class ContainmentResidual : public Residual<ContainmentResidual<T, N1, N2, Primi
                       double min_separation = kDefaultMinSeparation)
       : Base(std::move(workspace)),
         primitive_(primitive),
-        min_separation_(
-            residual_detail::checked_min_separation(min_separation, "ContainmentResidual")) {
-    residual_detail::check_argument(primitive, "ContainmentResidual", "the primitive X_d");
+        min_separation_(detail::checked_min_separation(min_separation, "ContainmentResidual")) {
+    detail::check_argument(primitive, "ContainmentResidual", "the primitive X_d");
   }
 
   [[nodiscard]] double min_separation() const noexcept { return min_separation_; }
   /// False while the end effectors are closer than min_separation().
-  bool evaluable(Workspace& ws) const { return residual_detail::separated(ws, min_separation_); }
+  bool evaluable(Workspace& ws) const { return detail::separated(ws, min_separation_); }
 
   template <class R, class J>
   void evaluate(Workspace& ws, R&& r, J* J_r_q) const {
     if (J_r_q != nullptr) *J_r_q = map_.lazyProduct(ws.cooperative_pointpair_jacobian());
-    residual_detail::write_value(
-        r, Multivector<T, blades>(commutator(primitive_, ws.cooperative_pointpair())));
+    detail::write_value(r,
+                        Multivector<T, blades>(commutator(primitive_, ws.cooperative_pointpair())));
   }
 
  private:

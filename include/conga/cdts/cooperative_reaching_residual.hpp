@@ -33,19 +33,19 @@ class CooperativeReachingResidual
                               double min_separation = kDefaultMinSeparation)
       : Base(std::move(workspace)),
         target_(target),
-        min_separation_(residual_detail::checked_min_separation(min_separation,
-                                                                "CooperativeReachingResidual")) {
-    residual_detail::check_argument(target, "CooperativeReachingResidual", "the target");
+        min_separation_(
+            detail::checked_min_separation(min_separation, "CooperativeReachingResidual")) {
+    detail::check_argument(target, "CooperativeReachingResidual", "the target");
   }
 
   [[nodiscard]] double min_separation() const noexcept { return min_separation_; }
   /// False while the end effectors are closer than min_separation().
-  bool evaluable(Workspace& ws) const { return residual_detail::separated(ws, min_separation_); }
+  bool evaluable(Workspace& ws) const { return detail::separated(ws, min_separation_); }
 
   template <class R, class J>
   void evaluate(Workspace& ws, R&& r, J* J_r_q) const {
     if (J_r_q != nullptr) *J_r_q = map_.lazyProduct(ws.cooperative_pointpair_jacobian());
-    residual_detail::write_value(r, Multivector<T, blades>(target_ ^ ws.cooperative_pointpair()));
+    detail::write_value(r, Multivector<T, blades>(target_ ^ ws.cooperative_pointpair()));
   }
 
  private:

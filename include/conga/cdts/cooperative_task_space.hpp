@@ -32,7 +32,7 @@
 
 namespace conga::cdts {
 
-namespace task_space_detail {
+namespace detail {
 
 /// X_B ∧ … ∧ X_{E−1} (the scalar 1 for an empty range).
 template <std::size_t B, std::size_t E, class T, std::size_t K>
@@ -55,7 +55,7 @@ constexpr int sum_joints(std::initializer_list<int> n) {
   return total;
 }
 
-}  // namespace task_space_detail
+}  // namespace detail
 
 /// k = sizeof...(N) chains (2 to 4), each with its base motor; joint counts may differ.
 template <class T, int... N>
@@ -63,7 +63,7 @@ class CooperativeTaskSpace {
  public:
   static constexpr std::size_t arms = sizeof...(N);
   static_assert(arms >= 2 && arms <= 4, "the cooperative primitive needs 2, 3 or 4 chains");
-  static constexpr int joints_at_compile_time = task_space_detail::sum_joints({N...});
+  static constexpr int joints_at_compile_time = detail::sum_joints({N...});
   /// The chains' joint counts at compile time (Eigen::Dynamic for a run-time sized chain).
   static constexpr std::array<int, arms> joint_counts{N...};
   /// Blades of the cooperative primitive: grade k.
@@ -102,7 +102,7 @@ class CooperativeTaskSpace {
   Primitive cooperative_primitive(const Eigen::MatrixBase<Derived>& q,
                                   PrimitiveJacobian* J_w_q = nullptr) const {
     check(q);
-    if (J_w_q == nullptr) return task_space_detail::wedge_range<0, arms>(points(q));
+    if (J_w_q == nullptr) return detail::wedge_range<0, arms>(points(q));
     std::array<Point<T>, arms> X;
     std::tuple<MultivectorJacobian<T, masks::point, N>...> J_x;
     for_each_chain([&](auto I, const auto& chain) {
@@ -113,14 +113,14 @@ class CooperativeTaskSpace {
     J_w_q->resize(mask_size(primitive_mask), dof());
     for_each_chain([&](auto I, const auto&) {
       constexpr std::size_t i = decltype(I)::value;
-      const auto prefix = task_space_detail::wedge_range<0, i>(X);
-      const auto suffix = task_space_detail::wedge_range<i + 1, arms>(X);
+      const auto prefix = detail::wedge_range<0, i>(X);
+      const auto suffix = detail::wedge_range<i + 1, arms>(X);
       const auto& J = std::get<i>(J_x);
       map_columns<T, masks::point>(
           J, J_w_q->middleCols(offsets_[i], J.cols()),
           [&](const Point<T>& dX) { return Primitive((prefix ^ dX) ^ suffix); });
     });
-    return task_space_detail::wedge_range<0, arms>(X);
+    return detail::wedge_range<0, arms>(X);
   }
 
  private:

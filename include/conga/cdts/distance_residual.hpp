@@ -18,7 +18,7 @@ class EndEffectorDistanceResidual
   /// `distance` = d [m] (any sign; only d² enters).
   EndEffectorDistanceResidual(SharedWorkspace<T, N1, N2> workspace, const T& distance)
       : Base(std::move(workspace)), distance_squared_(distance * distance) {
-    if (!std::isfinite(kinematics_detail::value_of(distance)))
+    if (!std::isfinite(conga::detail::value_of(distance)))
       throw std::invalid_argument(
           "conga::cdts::EndEffectorDistanceResidual: the distance is not finite");
   }
@@ -32,11 +32,10 @@ class EndEffectorDistanceResidual
       const auto& J2 = ws.point2_jacobian();
       const Eigen::Index n1 = J1.cols(), n2 = J2.cols();
       for (Eigen::Index j = 0; j < n1; ++j)
-        (*J_r_q)(0, j) =
-            T(-2) * scalar_product(jacobian_detail::read_column<T, masks::point>(J1, j), X2);
+        (*J_r_q)(0, j) = T(-2) * scalar_product(detail::read_column<T, masks::point>(J1, j), X2);
       for (Eigen::Index j = 0; j < n2; ++j)
         (*J_r_q)(0, n1 + j) =
-            T(-2) * scalar_product(X1, jacobian_detail::read_column<T, masks::point>(J2, j));
+            T(-2) * scalar_product(X1, detail::read_column<T, masks::point>(J2, j));
     }
     r[0] = T(-2) * scalar_product(ws.point1(), ws.point2()) - distance_squared_;
   }

@@ -38,7 +38,7 @@
 
 namespace conga::cdts {
 
-namespace half_motor_detail {
+namespace detail {
 
 template <class T>
 [[nodiscard]] T hemisphere_sign(const Motor<T>& M) {
@@ -122,7 +122,7 @@ template <class T>
   return H;
 }
 
-}  // namespace half_motor_detail
+}  // namespace detail
 
 /// M_{r/2} = exp(½ log M_r) in the given chart (eq. 8), and J_h_mr = ∂M_{r/2}/∂M_r (8×8), the
 /// matrix J_exp(½ log M_r) · ½ · J_log(M_r) of eq. 10 (see the file comment for the closed form).
@@ -131,8 +131,7 @@ template <class T>
 [[nodiscard]] Motor<T> half_motor(const Motor<T>& M_r,
                                   Chart chart = Chart::decoupled,
                                   Eigen::Matrix<T, 8, 8>* J_h_mr = nullptr) {
-  return chart == Chart::decoupled ? half_motor_detail::decoupled(M_r, J_h_mr)
-                                   : half_motor_detail::screw(M_r, J_h_mr);
+  return chart == Chart::decoupled ? detail::decoupled(M_r, J_h_mr) : detail::screw(M_r, J_h_mr);
 }
 
 }  // namespace conga::cdts

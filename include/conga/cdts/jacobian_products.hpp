@@ -35,7 +35,7 @@
 
 namespace conga::cdts {
 
-namespace jacobian_detail {
+namespace detail {
 
 template <class T, Mask M, class Derived>
 [[nodiscard]] inline Multivector<T, M> read_column(const Eigen::MatrixBase<Derived>& J,
@@ -66,14 +66,14 @@ inline constexpr bool is_homogeneous_v = [] {
   return grades == 1;
 }();
 
-}  // namespace jacobian_detail
+}  // namespace detail
 
 /// The matrix of the sandwich differential dV ↦ 2⟨dV (X Ṽ)⟩ (see SandwichDifferential): the
 /// Jacobian of V X Ṽ is this matrix times ∂V/∂q. |apply(V, X)| × |V|.
 template <class T, Mask MV, Mask MX>
 [[nodiscard]] Eigen::Matrix<T, mask_size(sandwich_mask_v<MV, MX>), mask_size(MV)> sandwich_matrix(
     const Multivector<T, MV>& V, const Multivector<T, MX>& X) {
-  static_assert(jacobian_detail::is_homogeneous_v<Multivector<T, MX>>,
+  static_assert(detail::is_homogeneous_v<Multivector<T, MX>>,
                 "the sandwich differential needs a primitive of a single grade");
   const Multivector<T, product_mask_v<ProductKind::geometric, MX, MV>> X_V_reverse = X * reverse(V);
   return T(2) *
@@ -86,8 +86,8 @@ template <class T, Mask In, class F, class DIn, class DOut>
 inline void map_columns(const Eigen::MatrixBase<DIn>& in, DOut&& out, F&& f) {
   eigen_assert(in.cols() == out.cols());
   for (Eigen::Index j = 0; j < in.cols(); ++j) {
-    const auto x = jacobian_detail::read_column<T, In>(in, j);
-    jacobian_detail::write_column(out, j, f(x));
+    const auto x = detail::read_column<T, In>(in, j);
+    detail::write_column(out, j, f(x));
   }
 }
 
@@ -136,7 +136,7 @@ inline void commutator_columns(const A& a, const Eigen::MatrixBase<DIn>& in, DOu
 /// `apply(V, X)`. Linear in dV; one typed product per call. Used column by column.
 template <class T, Mask MV, Mask MX>
 class SandwichDifferential {
-  static_assert(jacobian_detail::is_homogeneous_v<Multivector<T, MX>>,
+  static_assert(detail::is_homogeneous_v<Multivector<T, MX>>,
                 "the sandwich differential needs a primitive of a single grade");
 
  public:

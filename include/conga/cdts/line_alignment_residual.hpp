@@ -30,8 +30,8 @@ class LineAlignmentResidual
                         const Multivector<T, First>& line1,
                         const Multivector<T, Second>& line2)
       : Base(std::move(workspace)), line1_(line1), line2_(line2) {
-    residual_detail::check_argument(line1, "LineAlignmentResidual", "line1");
-    residual_detail::check_argument(line2, "LineAlignmentResidual", "line2");
+    detail::check_argument(line1, "LineAlignmentResidual", "line1");
+    detail::check_argument(line2, "LineAlignmentResidual", "line2");
   }
 
   template <class R, class J>
@@ -59,7 +59,7 @@ class LineAlignmentResidual
       J_r_q->leftCols(n1) = map1.lazyProduct(a1.jacobian);
       J_r_q->rightCols(n2) = map2.lazyProduct(a2.jacobian);
     }
-    residual_detail::write_value(r, Multivector<T, blades>(commutator(Y1, Y2)));
+    detail::write_value(r, Multivector<T, blades>(commutator(Y1, Y2)));
   }
 
  private:

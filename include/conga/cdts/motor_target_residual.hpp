@@ -33,7 +33,7 @@ class MotorTargetResidual : public Residual<MotorTargetResidual<T, N1, N2>, T, N
         target_reverse_(reverse(target)),
         absolute_chart_(absolute_chart),
         log_chart_(log_chart) {
-    residual_detail::check_argument(target, "MotorTargetResidual", "the target motor");
+    detail::check_argument(target, "MotorTargetResidual", "the target motor");
   }
 
   template <class R, class J>
@@ -45,7 +45,7 @@ class MotorTargetResidual : public Residual<MotorTargetResidual<T, N1, N2>, T, N
     Jacobian<T, 6, 8>* J_log_ptr = J_r_q != nullptr ? &J_log : nullptr;
     const MotorBivector<T> B =
         log_chart_ == Chart::screw ? log(E, J_log_ptr) : log_decoupled(E, J_log_ptr);
-    residual_detail::write_value(r, B);
+    detail::write_value(r, B);
     if (J_r_q == nullptr) return;
     // ∂E = J_log(M̃_t M) · (M̃_t ∂M): a 6×8 map composed once, then applied to ∂M/∂q.
     const Eigen::Matrix<T, 6, 8> map = to_eigen(J_log).lazyProduct(target_map_);

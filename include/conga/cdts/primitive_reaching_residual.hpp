@@ -35,8 +35,8 @@ class PrimitiveReachingResidual
         target_(target),
         moved_(moved),
         absolute_chart_(absolute_chart) {
-    residual_detail::check_argument(target, "PrimitiveReachingResidual", "the target X_d");
-    residual_detail::check_argument(moved, "PrimitiveReachingResidual", "the moved primitive X");
+    detail::check_argument(target, "PrimitiveReachingResidual", "the target X_d");
+    detail::check_argument(moved, "PrimitiveReachingResidual", "the moved primitive X");
   }
 
   static constexpr bool kMovedMayBeOrigin = Moved == masks::point || Moved == bit(blade::e0);
@@ -61,7 +61,7 @@ class PrimitiveReachingResidual
       *J_r_q = map.lazyProduct(J_m_q);
     }
     const Multivector<T, blades> E = target_ ^ apply(ws.motor(motion_, absolute_chart_), moved_);
-    residual_detail::write_value(r, E);
+    detail::write_value(r, E);
   }
 
  private:

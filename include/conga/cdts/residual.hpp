@@ -35,7 +35,7 @@
 #include "conga/cdts/dual_arm.hpp"
 #include "conga/cdts/jacobian_products.hpp"
 #include "conga/cdts/types.hpp"
-#include "conga/kinematics/scalar.hpp"
+#include "conga/common/detail/scalar.hpp"
 
 namespace conga::cdts {
 
@@ -52,7 +52,7 @@ template <class T, int N1, int N2>
 /// effectors closer than a millimetre span no pointpair a target could be measured against.
 inline constexpr double kDefaultMinSeparation = 1e-3;
 
-namespace residual_detail {
+namespace detail {
 
 /// Checks a residual's min_separation argument (finite and ≥ 0; 0 turns the check off).
 inline double checked_min_separation(double value, const char* who) {
@@ -72,7 +72,7 @@ inline bool separated(Workspace& ws, double min_separation) {
   const auto& X2 = ws.point2();
   double squared = 0.0;
   for (int i = 0; i < 3; ++i) {
-    const double d = kinematics_detail::value_of(X1[i]) - kinematics_detail::value_of(X2[i]);
+    const double d = conga::detail::value_of(X1[i]) - conga::detail::value_of(X2[i]);
     squared += d * d;
   }
   return !(squared < min_separation * min_separation);
@@ -98,7 +98,7 @@ inline void check_argument(const Multivector<T, M>& x,
                            bool zero_allowed = false) {
   bool all_zero = true;
   for (const T& c : x.c) {
-    const double v = kinematics_detail::value_of(c);
+    const double v = conga::detail::value_of(c);
     if (!std::isfinite(v))
       throw std::invalid_argument(std::string("conga::cdts::") + who + ": " + what +
                                   " has a non-finite coefficient");
@@ -109,7 +109,7 @@ inline void check_argument(const Multivector<T, M>& x,
                                 " is zero (the residual would vanish everywhere)");
 }
 
-}  // namespace residual_detail
+}  // namespace detail
 
 /// CRTP base: holds the shared workspace and provides the solver-facing call operator.
 /// `Derived` implements `template <class R, class J> void evaluate(Workspace&, R&& r, J* J_r_q)
@@ -156,7 +156,7 @@ class Residual {
       }
     }
     self.evaluate(ws, r, J_r_q);
-    return r.allFinite() && residual_detail::finite(J_r_q);
+    return r.allFinite() && detail::finite(J_r_q);
   }
 
  private:

@@ -39,7 +39,7 @@ class FileWriteError : public std::runtime_error {
   std::string path_;
 };
 
-namespace common_detail {
+namespace detail {
 
 /// The file a write to `path` replaces: `path` itself, or what a symbolic link there resolves to.
 /// Throws when something other than a regular file is in the way.
@@ -66,14 +66,14 @@ inline std::string write_target(const std::string& path) {
   return path;
 }
 
-}  // namespace common_detail
+}  // namespace detail
 
 /// Replaces (or creates) the file at `path` with `contents`, atomically; mode 0644.
 /// Throws FileWriteError when the path is empty, the directory is missing or not writable, the
 /// disk is full, a non-regular file is in the way, etc.
 inline void write_file_atomically(const std::string& path, std::string_view contents) {
   if (path.empty()) throw FileWriteError(path, "empty path");
-  const std::string target = common_detail::write_target(path);
+  const std::string target = detail::write_target(path);
   std::string temporary = target + ".tmp.XXXXXX";
   const int fd = ::mkstemp(temporary.data());
   if (fd < 0) throw FileWriteError(path, std::strerror(errno));

@@ -5,9 +5,9 @@
 #include <string>
 #include <type_traits>
 
+#include "conga/common/detail/sincos.hpp"
 #include "conga/dynamics/data.hpp"
 #include "conga/dynamics/model.hpp"
-#include "conga/dynamics/sin_cos.hpp"
 #include "conga/dynamics/status.hpp"
 
 namespace conga::dynamics {
@@ -23,7 +23,7 @@ template <class T, int N>
   const auto& c = model.joint_cache(i);
   if (b.type == JointType::revolute) {
     T s, c_q;
-    sin_cos(qi, s, c_q);
+    conga::detail::sincos(qi, s, c_q);
     const T versine = T(1) - c_q;
     for (int k = 0; k < 9; ++k)
       rotation.data()[k] = b.origin_rotation.data()[k] + s * c.rotation_sin.data()[k] +

@@ -37,14 +37,14 @@
 #include "conga/algebra/operations.hpp"
 #include "conga/algebra/products.hpp"
 #include "conga/algebra/types.hpp"
-#include "conga/kinematics/impl/inline.hpp"
-#include "conga/kinematics/impl/sparse_motor.hpp"
+#include "conga/common/detail/scalar.hpp"
+#include "conga/kinematics/detail/inline.hpp"
+#include "conga/kinematics/detail/sparse_motor.hpp"
 #include "conga/kinematics/jacobian_frame.hpp"
 #include "conga/kinematics/joint.hpp"
 #include "conga/kinematics/link_inertial.hpp"
 #include "conga/kinematics/motor_parts.hpp"
 #include "conga/kinematics/per_joint.hpp"
-#include "conga/kinematics/scalar.hpp"
 
 namespace conga {
 
@@ -239,7 +239,7 @@ class Chain {
   /// makes a joint step cheap.
   struct Stage {
     /// K_i = Ã_{i−1} · origin_i · A_i (K_0 without the base), as typed sparse factors.
-    kinematics_detail::SparseMotor<T> stage;
+    detail::SparseMotor<T> stage;
     Rotor<T> alignment{{T(1), T(0), T(0), T(0)}};  ///< A_i
     bool aligned = true;                           ///< A_i is the identity (axis = +z)
     bool revolute = true;
@@ -275,12 +275,12 @@ class Chain {
   PerJoint<Stage, N> stages_{};
   Motor<T> base_ = identity_motor<T>();
   Motor<T> tool_ = identity_motor<T>();
-  Motor<T> first_stage_ = identity_motor<T>();    ///< base · K_0
-  kinematics_detail::SparseMotor<T> last_stage_;  ///< K_N = Ã_{N−1} · tool
+  Motor<T> first_stage_ = identity_motor<T>();  ///< base · K_0
+  detail::SparseMotor<T> last_stage_;           ///< K_N = Ã_{N−1} · tool
   std::vector<FixedFrame<T>> frames_;
   LinkInertial<T> base_inertial_;
 };
 
 }  // namespace conga
 
-#include "conga/kinematics/impl/chain_impl.hpp"
+#include "conga/kinematics/detail/chain_impl.hpp"

@@ -27,9 +27,9 @@
 #include "conga/algebra/rotor.hpp"
 #include "conga/algebra/translator.hpp"
 #include "conga/algebra/types.hpp"
+#include "conga/common/detail/scalar.hpp"
 #include "conga/kinematics/joint_type.hpp"
 #include "conga/kinematics/link_inertial.hpp"
-#include "conga/kinematics/scalar.hpp"
 
 namespace conga {
 
@@ -49,7 +49,7 @@ struct JointLimits {
 
   /// True when both position bounds are finite (false for a continuous joint).
   [[nodiscard]] bool has_position_limits() const {
-    using kinematics_detail::value_of;
+    using detail::value_of;
     return std::isfinite(value_of(lower)) && std::isfinite(value_of(upper));
   }
   /// q moved into [lower, upper]. NaN stays NaN.
@@ -60,7 +60,7 @@ struct JointLimits {
   }
   /// lower − tolerance ≤ q ≤ upper + tolerance (false for NaN).
   [[nodiscard]] bool within(const T& q, double tolerance = 0.0) const {
-    using kinematics_detail::value_of;
+    using detail::value_of;
     const double v = value_of(q);
     return v >= value_of(lower) - tolerance && v <= value_of(upper) + tolerance;
   }

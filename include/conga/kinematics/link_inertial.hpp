@@ -6,8 +6,8 @@
 
 #include <Eigen/Core>
 
+#include "conga/common/detail/scalar.hpp"
 #include "conga/kinematics/motor_parts.hpp"
-#include "conga/kinematics/scalar.hpp"
 
 namespace conga {
 
@@ -32,7 +32,7 @@ struct LinkInertial {
   }
 };
 
-namespace kinematics_detail {
+namespace detail {
 
 /// A 3×3 (kRows = kCols = 3) or 3×1 argument of `combine`: compile-time sizes are checked at
 /// compile time, run-time sizes before any coefficient is read (conventions §4).
@@ -51,7 +51,7 @@ void check_combine_argument(const Eigen::MatrixBase<Derived>& x, const char* nam
                                 std::to_string(kCols));
 }
 
-}  // namespace kinematics_detail
+}  // namespace detail
 
 /// The inertial of two rigidly joined bodies, in the frame of `a`. `b` is given in its own frame,
 /// whose pose in a's frame is (rotation R_ab, translation p_ab). Parallel-axis theorem:
@@ -66,14 +66,14 @@ template <class T, class DerivedR, class DerivedP>
                                       const Eigen::MatrixBase<DerivedP>& p_ab_in) {
   using Vec3 = Eigen::Matrix<T, 3, 1>;
   using Mat3 = Eigen::Matrix<T, 3, 3>;
-  kinematics_detail::check_combine_argument<3, 3, T>(R_ab_in, "R_ab");
-  kinematics_detail::check_combine_argument<3, 1, T>(p_ab_in, "p_ab");
+  detail::check_combine_argument<3, 3, T>(R_ab_in, "R_ab");
+  detail::check_combine_argument<3, 1, T>(p_ab_in, "p_ab");
   const Mat3 R_ab = R_ab_in;
   const Vec3 p_ab = p_ab_in;
   const T mass = a.mass + b.mass;
   LinkInertial<T> out;
   out.mass = mass;
-  if (!(kinematics_detail::value_of(mass) > 0.0)) return out;
+  if (!(detail::value_of(mass) > 0.0)) return out;
   const Vec3 cb = R_ab * b.com + p_ab;
   const Vec3 c = (a.mass * a.com + b.mass * cb) / mass;
   // Inertia of a point mass m at offset d about the origin: m (|d|² 1 − d dᵀ).
@@ -91,8 +91,7 @@ template <class T>
 [[nodiscard]] LinkInertial<T> combine(const LinkInertial<T>& a,
                                       const LinkInertial<T>& b,
                                       const Motor<T>& a_from_b) {
-  return combine(a, b, kinematics_detail::rotation_of(a_from_b),
-                 kinematics_detail::translation_of(a_from_b));
+  return combine(a, b, detail::rotation_of(a_from_b), detail::translation_of(a_from_b));
 }
 
 }  // namespace conga

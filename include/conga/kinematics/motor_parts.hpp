@@ -6,9 +6,9 @@
 #include "conga/algebra/motor.hpp"
 #include "conga/algebra/operations.hpp"
 #include "conga/algebra/products.hpp"
-#include "conga/kinematics/impl/inline.hpp"
+#include "conga/kinematics/detail/inline.hpp"
 
-namespace conga::kinematics_detail {
+namespace conga::detail {
 
 /// R of M = T R as a 3×3 matrix (the motor ↔ quaternion map: w = m0, (x, y, z) = −(m1, m2, m3)).
 template <class T>
@@ -37,4 +37,10 @@ Motor<T> motor_from(const Rotor<T>& R) {
   return Motor<T>{{R[0], R[1], R[2], R[3], T(0), T(0), T(0), T(0)}};
 }
 
-}  // namespace conga::kinematics_detail
+}  // namespace conga::detail
+
+namespace conga {
+/// The kinematics' former detail namespace, for out-of-tree code written against it (the
+/// Python bindings): library code uses conga::detail. To be removed in the next release.
+namespace kinematics_detail = detail;
+}  // namespace conga

@@ -33,7 +33,7 @@ template <class T>
   out.template head<3>() = v0 + w.cross(t);
   out.template tail<3>() = w;
   if (frame == JacobianFrame::body) {
-    const Eigen::Matrix<T, 3, 3> Rt = kinematics_detail::rotation_of(M).transpose();
+    const Eigen::Matrix<T, 3, 3> Rt = detail::rotation_of(M).transpose();
     out.template head<3>() = Rt * out.template head<3>();
     out.template tail<3>() = Rt * out.template tail<3>();
   }
@@ -47,7 +47,7 @@ template <class T>
                                                    JacobianFrame frame) {
   Eigen::Matrix<T, 3, 1> v = twist.template head<3>(), w = twist.template tail<3>();
   if (frame == JacobianFrame::body) {
-    const Eigen::Matrix<T, 3, 3> R = kinematics_detail::rotation_of(M);
+    const Eigen::Matrix<T, 3, 3> R = detail::rotation_of(M);
     v = R * v;
     w = R * w;
   }

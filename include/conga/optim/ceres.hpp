@@ -48,7 +48,7 @@ struct CeresOptions {
   ceres::Solver::Summary* last_ceres_summary = nullptr;
 };
 
-namespace ceres_detail {
+namespace detail {
 
 /// One of our terms as a Ceres cost: √w r(q) for a residual, √ρ (c(q) + y/ρ) for a constraint
 /// (then `multipliers` points at the term's rows of y and `penalty` at ρ). Ceres evaluates
@@ -176,7 +176,7 @@ inline std::string_view message_of(const ceres::Solver::Summary& s) {
   }
 }
 
-}  // namespace ceres_detail
+}  // namespace detail
 
 /// Solves `problem` from `q` (overwritten with the result) with Ceres. Options supplies the
 /// tolerances, iteration limit (per ceres::Solve call), damping and penalty settings; the
@@ -230,12 +230,12 @@ Summary solve_with_ceres(const Problem<N>& problem,
 
   ceres::Problem ceres_problem;
   for (const Term<N>& term : problem.residual_terms())
-    ceres_problem.AddResidualBlock(new ceres_detail::TermCost<N>(term, n, nullptr, nullptr),
-                                   nullptr, q.data());
+    ceres_problem.AddResidualBlock(new detail::TermCost<N>(term, n, nullptr, nullptr), nullptr,
+                                   q.data());
   Eigen::Index row = 0;
   for (const Term<N>& term : problem.constraint_terms()) {
-    ceres_problem.AddResidualBlock(new ceres_detail::TermCost<N>(term, n, y.data() + row, &rho),
-                                   nullptr, q.data());
+    ceres_problem.AddResidualBlock(new detail::TermCost<N>(term, n, y.data() + row, &rho), nullptr,
+                                   q.data());
     row += term.rows;
   }
   for (int i = 0; i < n; ++i) {
@@ -243,8 +243,7 @@ Summary solve_with_ceres(const Problem<N>& problem,
     if (std::isfinite(upper[i])) ceres_problem.SetParameterUpperBound(q.data(), i, upper[i]);
   }
 
-  const ceres::Solver::Options solver_options =
-      ceres_detail::solver_options(options, ceres_options);
+  const ceres::Solver::Options solver_options = detail::solver_options(options, ceres_options);
   // Options::is_valid() does not know Ceres' own limits (e.g. min_trust_region_radius ≤
   // 1/initial_damping): ask Ceres first, so that its reason reaches the caller and ceres::Solve
   // does not log it through glog.
@@ -267,8 +266,8 @@ Summary solve_with_ceres(const Problem<N>& problem,
     summary.iterations += ceres_summary.num_successful_steps + ceres_summary.num_unsuccessful_steps;
     summary.accepted_steps += ceres_summary.num_successful_steps;
     summary.evaluations += ceres_summary.num_jacobian_evaluations;
-    status = ceres_detail::status_of(ceres_summary);
-    message = ceres_detail::message_of(ceres_summary);
+    status = detail::status_of(ceres_summary);
+    message = detail::message_of(ceres_summary);
     if (ceres_summary.termination_type == ceres::FAILURE ||
         ceres_summary.termination_type == ceres::USER_FAILURE)
       summary.detail = "ceres: " + ceres_summary.message;
@@ -287,7 +286,7 @@ Summary solve_with_ceres(const Problem<N>& problem,
     // corrections onto c = 0. A large ‖c‖ that does not shrink calls for a larger ρ instead.
     if (!progress && status == Status::converged &&
         violation <= 1e4 * options.constraint_tolerance &&
-        ceres_detail::polish_feasibility(problem, q, c, A, options.constraint_tolerance))
+        detail::polish_feasibility(problem, q, c, A, options.constraint_tolerance))
       violation = c.template lpNorm<Eigen::Infinity>();
     problem.evaluate_residuals(q, r, nullptr);
     summary.record(0.5 * r.squaredNorm(), true, violation);

@@ -30,7 +30,7 @@
 #include <string>
 #include <string_view>
 
-#include "conga/optim/detail/cholesky.hpp"
+#include "conga/common/detail/cholesky.hpp"
 #include "conga/optim/options.hpp"
 #include "conga/optim/problem.hpp"
 #include "conga/optim/summary.hpp"
@@ -202,7 +202,7 @@ class Solver {
       system_.col(i).setZero();
       system_(i, i) = 1.0;
     }
-    return detail::cholesky_in_place(system_);
+    return conga::detail::cholesky_in_place(system_);
   }
 
   /// Solves the damped system for the step into trial_.q / step_, with the active-set and
@@ -246,7 +246,7 @@ class Solver {
       }
       for (int i = 0; i < n; ++i)
         if (held_[i]) rhs_[i] = fixed_step_[i];
-      detail::cholesky_solve_in_place(system_, rhs_);
+      conga::detail::cholesky_solve_in_place(system_, rhs_);
       bool clamped = false;
       for (int i = 0; i < n; ++i) {
         const double target = current_.q[i] + rhs_[i];
@@ -279,7 +279,7 @@ class Solver {
         normal_(i, i) += eps;
       }
     }
-    return detail::cholesky_in_place(normal_);
+    return conga::detail::cholesky_in_place(normal_);
   }
 
   /// y ← A(AᵀA + εI)⁻¹Aᵀy: the minimum-norm multiplier with the same Aᵀy. Without it the
@@ -288,7 +288,7 @@ class Solver {
   void project_multipliers() {
     if (!factor_normal_matrix(false)) return;
     work_.noalias() = current_.A.transpose() * y_;
-    detail::cholesky_solve_in_place(normal_, work_);
+    conga::detail::cholesky_solve_in_place(normal_, work_);
     y_.noalias() = current_.A * work_;
   }
 
@@ -302,7 +302,7 @@ class Solver {
     work_.noalias() = current_.A.transpose() * force_;
     for (int i = 0; i < n; ++i)
       if (held_[i]) work_[i] = 0.0;
-    if (factor_normal_matrix(true)) detail::cholesky_solve_in_place(normal_, work_);
+    if (factor_normal_matrix(true)) conga::detail::cholesky_solve_in_place(normal_, work_);
     for (int i = 0; i < n; ++i)
       trial_.q[i] = std::clamp(trial_.q[i] - work_[i], (*lower_)[i], (*upper_)[i]);
     step_ = trial_.q - current_.q;
@@ -729,9 +729,9 @@ void Solver<N>::least_squares_multipliers() {
     for (Eigen::Index i = j + 1; i < m; ++i) small_gram_(j, i) = small_gram_(i, j);
   small_work_ = small_gram_.diagonal();
   for (Eigen::Index i = 0; i < m; ++i) small_gram_(i, i) += 1e-12 * scale;
-  if (!detail::cholesky_in_place(small_gram_)) return;
+  if (!conga::detail::cholesky_in_place(small_gram_)) return;
   small_rhs_ = small_b_;
-  detail::cholesky_solve_in_place(small_gram_, small_rhs_);
+  conga::detail::cholesky_solve_in_place(small_gram_, small_rhs_);
   multipliers_ = small_rhs_;
   for (int refinement = 0; refinement < 2; ++refinement) {  // ŷ ← ŷ + (G + εI)⁻¹(b − Gŷ)
     for (Eigen::Index i = 0; i < m; ++i) {
@@ -740,14 +740,14 @@ void Solver<N>::least_squares_multipliers() {
         if (j != i) product += small_gram_(std::min(i, j), std::max(i, j)) * multipliers_[j];
       small_rhs_[i] = small_b_[i] - product;
     }
-    detail::cholesky_solve_in_place(small_gram_, small_rhs_);
+    conga::detail::cholesky_solve_in_place(small_gram_, small_rhs_);
     multipliers_ += small_rhs_;
   }
   // The refinement resolves ŷ along range(A_F) but lets rounding grow along null(A_Fᵀ) (by up to
   // 1/ε); the minimum-norm ŷ with the same Aᵀŷ removes that: ŷ ← A(AᵀA + εI)⁻¹Aᵀŷ.
   if (factor_normal_matrix(false)) {
     work_.noalias() = current_.A.transpose() * multipliers_;
-    detail::cholesky_solve_in_place(normal_, work_);
+    conga::detail::cholesky_solve_in_place(normal_, work_);
     multipliers_.noalias() = current_.A * work_;
   }
   grad_.noalias() += current_.A.transpose() * multipliers_;

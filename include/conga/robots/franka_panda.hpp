@@ -50,7 +50,7 @@ template <class T = double>
   return q;
 }
 
-namespace panda_detail {
+namespace detail {
 
 /// URDF origin (xyz, roll about x only or yaw about z only: the Panda uses no other).
 inline Motor<double> origin_roll(double x, double y, double z, double roll) {
@@ -75,12 +75,6 @@ inline LinkInertial<double> inertial(double m,
   I.com = Eigen::Vector3d(cx, cy, cz);
   I.inertia << ixx, ixy, ixz, ixy, iyy, iyz, ixz, iyz, izz;
   return I;
-}
-
-/// Pose of a fixed frame of link 7 as rotation matrix and translation (for merging inertials).
-inline void rotation_translation(const Motor<double>& M, Eigen::Matrix3d& R, Eigen::Vector3d& t) {
-  R = kinematics_detail::rotation_of(M);
-  t = kinematics_detail::translation_of(M);
 }
 
 inline Chain<double, 7> make_panda(PandaEndEffector ee, PandaVariant variant) {
@@ -150,14 +144,10 @@ inline Chain<double, 7> make_panda(PandaEndEffector ee, PandaVariant variant) {
         inertial(0.73, -0.01, 0, 0.03, 0.001, 0, 0, 0.0025, 0, 0.0017);
     const LinkInertial<double> finger_inertial =
         inertial(0.015, 0, 0, 0, 2.375e-06, 0, 0, 2.375e-06, 0, 7.5e-07);
-    Eigen::Matrix3d R;
-    Eigen::Vector3d t;
     LinkInertial<double>& link7 = def.joints[6].inertial;
-    rotation_translation(hand, R, t);
-    link7 = combine(link7, hand_inertial, R, t);
-    rotation_translation(finger, R, t);
-    link7 = combine(link7, finger_inertial, R, t);
-    link7 = combine(link7, finger_inertial, R, t);
+    link7 = combine(link7, hand_inertial, hand);
+    link7 = combine(link7, finger_inertial, finger);
+    link7 = combine(link7, finger_inertial, finger);
   }
   switch (ee) {
     case PandaEndEffector::flange:
@@ -176,16 +166,16 @@ inline Chain<double, 7> make_panda(PandaEndEffector ee, PandaVariant variant) {
   return Chain<double, 7>(std::move(def));
 }
 
-}  // namespace panda_detail
+}  // namespace detail
 
 /// The Panda as a Chain<T, 7> with the base at the world origin (set_base() to mount it).
 template <class T = double>
 [[nodiscard]] Chain<T, 7> franka_panda(PandaEndEffector ee = PandaEndEffector::tcp,
                                        PandaVariant variant = PandaVariant::arm_hand) {
   if constexpr (std::is_same_v<T, double>) {
-    return panda_detail::make_panda(ee, variant);
+    return detail::make_panda(ee, variant);
   } else {
-    return panda_detail::make_panda(ee, variant).template cast<T>();
+    return detail::make_panda(ee, variant).template cast<T>();
   }
 }
 

@@ -22,7 +22,7 @@
 
 namespace conga::urdf {
 
-namespace load_chain_detail {
+namespace detail {
 
 inline Motor<double> to_motor(const Eigen::Isometry3d& pose) {
   return motor_from_isometry(pose);
@@ -36,15 +36,15 @@ inline LinkInertial<double> to_inertial(const BodyInertia& body) {
   return out;
 }
 
-}  // namespace load_chain_detail
+}  // namespace detail
 
 /// The chain of `description` as a `Chain<T, N>`. Throws LoadError (naming the description's
 /// source) when N is fixed and differs from the number of movable joints, when there is no
 /// movable joint at all, or when the kinematics module rejects the definition.
 template <class T = double, int N = Eigen::Dynamic>
 [[nodiscard]] Chain<T, N> to_chain(const ChainDescription& description) {
-  using load_chain_detail::to_inertial;
-  using load_chain_detail::to_motor;
+  using detail::to_inertial;
+  using detail::to_motor;
   const std::string element = "chain " + description.root_link + " -> " + description.tip_link;
   const int dof = static_cast<int>(description.dof());
   if (dof == 0) {

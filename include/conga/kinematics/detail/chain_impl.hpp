@@ -3,11 +3,11 @@
 #include <cmath>
 #include <limits>
 
-#include "conga/kinematics/impl/sincos.hpp"
+#include "conga/common/detail/sincos.hpp"
 
 namespace conga {
 
-namespace kinematics_detail {
+namespace detail {
 
 /// Resizes a per-joint container when it is a std::vector; checks nothing for std::array.
 template <class X, std::size_t K>
@@ -28,7 +28,7 @@ Rotor<T> alignment_rotor(const Eigen::Matrix<T, 3, 1>& n) {
   return rotor_from_quaternion(w * inv, -n[1] * inv, n[0] * inv, T(0));
 }
 
-}  // namespace kinematics_detail
+}  // namespace detail
 
 // ---- construction --------------------------------------------------------------------------
 
@@ -39,7 +39,7 @@ template <class T, int N>
 
 template <class T, int N>
 void Chain<T, N>::validate_motor(const Motor<T>& M, const std::string& what) const {
-  using kinematics_detail::value_of;
+  using detail::value_of;
   for (int k = 0; k < 8; ++k)
     if (!std::isfinite(value_of(M[k]))) fail(what + " has a non-finite coefficient");
   const double a = value_of(M[0]), b = value_of(M[1]), c = value_of(M[2]), d = value_of(M[3]);
@@ -62,7 +62,7 @@ Chain<T, N>::Chain(ChainDefinition<T> def)
       base_(def.base),
       tool_(def.tool),
       base_inertial_(def.base_inertial) {
-  using kinematics_detail::value_of;
+  using detail::value_of;
   validate_motor(base_, "the base motor");
   validate_motor(tool_, "the tool motor");
 
@@ -75,8 +75,8 @@ Chain<T, N>::Chain(ChainDefinition<T> def)
       fail("has " + std::to_string(moving) + " moving joints, the chain type expects " +
            std::to_string(N));
   }
-  kinematics_detail::resize(joints_, static_cast<std::size_t>(moving));
-  kinematics_detail::resize(stages_, static_cast<std::size_t>(moving));
+  detail::resize(joints_, static_cast<std::size_t>(moving));
+  detail::resize(stages_, static_cast<std::size_t>(moving));
 
   // Fold: `pending` accumulates fixed origins since the last moving joint.
   Motor<T> pending = identity_motor<T>();
@@ -100,8 +100,8 @@ Chain<T, N>::Chain(ChainDefinition<T> def)
       if (value_of(j.inertial.mass) > 0.0) {
         LinkInertial<T>& target =
             body < 0 ? base_inertial_ : joints_[static_cast<std::size_t>(body)].inertial;
-        target = combine(target, j.inertial, kinematics_detail::rotation_of(pending),
-                         kinematics_detail::translation_of(pending));
+        target = combine(target, j.inertial, detail::rotation_of(pending),
+                         detail::translation_of(pending));
       }
       continue;
     }
@@ -150,15 +150,12 @@ void Chain<T, N>::rebuild_stages() {
     Stage& s = stages_[i];
     s.revolute = j.type == JointType::revolute;
     s.aligned = j.axis[0] == T(0) && j.axis[1] == T(0) && j.axis[2] == T(1);
-    s.alignment =
-        s.aligned ? Rotor<T>{{T(1), T(0), T(0), T(0)}} : kinematics_detail::alignment_rotor(j.axis);
-    s.stage = kinematics_detail::split(
-        eval(kinematics_detail::motor_from(previous_inverse) * j.origin * s.alignment));
+    s.alignment = s.aligned ? Rotor<T>{{T(1), T(0), T(0), T(0)}} : detail::alignment_rotor(j.axis);
+    s.stage = detail::split(eval(detail::motor_from(previous_inverse) * j.origin * s.alignment));
     previous_inverse = eval(reverse(s.alignment));
   }
   first_stage_ = eval(base_ * stages_[0].stage.motor);
-  last_stage_ =
-      kinematics_detail::split(eval(kinematics_detail::motor_from(previous_inverse) * tool_));
+  last_stage_ = detail::split(eval(detail::motor_from(previous_inverse) * tool_));
 }
 
 template <class T, int N>
@@ -294,14 +291,14 @@ template <class Derived>
 void Chain<T, N>::validate(const Eigen::MatrixBase<Derived>& q) const {
   check_size(q);
   for (int i = 0; i < dof(); ++i)
-    if (!std::isfinite(kinematics_detail::value_of(q(i))))
+    if (!std::isfinite(detail::value_of(q(i))))
       fail("q[" + std::to_string(i) + "] (joint '" + joints_[static_cast<std::size_t>(i)].name +
            "') is not finite");
 }
 
 // ---- evaluation ----------------------------------------------------------------------------
 
-namespace kinematics_detail {
+namespace detail {
 
 /// Joint screw S = P B P̃ of a joint about (revolute) or along (prismatic) the local z axis of
 /// the frame P, written out: with ω = R e_z and t the origin of P,
@@ -332,7 +329,7 @@ CONGA_KINEMATICS_ALWAYS_INLINE void joint_screw(const Motor<T>& P, bool revolute
   }
 }
 
-}  // namespace kinematics_detail
+}  // namespace detail
 
 template <class T, int N>
 CONGA_KINEMATICS_ALWAYS_INLINE Motor<T> Chain<T, N>::joint_step(
@@ -340,7 +337,7 @@ CONGA_KINEMATICS_ALWAYS_INLINE Motor<T> Chain<T, N>::joint_step(
   using ZRotor = Multivector<T, masks::scalar | bit(blade::e12)>;
   using ZTranslator = Multivector<T, masks::scalar | bit(blade::e3inf)>;
   const Stage& s = stages_[static_cast<std::size_t>(i)];
-  const Motor<T> PK = i == 0 ? first_stage_ : kinematics_detail::times(P, s.stage);
+  const Motor<T> PK = i == 0 ? first_stage_ : detail::times(P, s.stage);
   if (s.revolute) return PK * ZRotor{{cos_half, -sin_half}};  // rotation by q about z
   return PK * ZTranslator{{T(1), T(-0.5) * qi}};              // translation by q along z
 }
@@ -360,8 +357,7 @@ Motor<T> Chain<T, N>::forward(const Eigen::MatrixBase<Derived>& q,
   constexpr int buffer = N == Eigen::Dynamic ? 32 : N;
   std::array<T, static_cast<std::size_t>(buffer)> sin_half, cos_half;
   const bool batched = n <= buffer;
-  if (batched)
-    kinematics_detail::sincos_all(q.derived(), n, T(0.5), sin_half.data(), cos_half.data());
+  if (batched) detail::sincos_all(q.derived(), n, T(0.5), sin_half.data(), cos_half.data());
   Motor<T> P = identity_motor<T>();
   for (int i = 0; i < n; ++i) {
     const Stage& s = stages_[static_cast<std::size_t>(i)];
@@ -370,15 +366,15 @@ Motor<T> Chain<T, N>::forward(const Eigen::MatrixBase<Derived>& q,
                      cos_half[static_cast<std::size_t>(i)]);
     } else {
       T sn, cs;
-      kinematics_detail::sincos(T(0.5) * q(i), sn, cs);
+      detail::sincos(T(0.5) * q(i), sn, cs);
       P = joint_step(P, i, q(i), sn, cs);
     }
     if (links != nullptr) {
       links[i] = s.aligned ? P : Motor<T>(P * ~s.alignment);  // joint frame = P_i Ã_i
     }
-    if (screws != nullptr) kinematics_detail::joint_screw(P, s.revolute, screws + 6 * i);
+    if (screws != nullptr) detail::joint_screw(P, s.revolute, screws + 6 * i);
   }
-  return kinematics_detail::times(P, last_stage_);
+  return detail::times(P, last_stage_);
 }
 
 template <class T, int N>
@@ -409,10 +405,10 @@ void Chain<T, N>::geometric_jacobian_from_screws(const Screws& screws,
                                                  Out& J) {
   // S = −½ (ω·E + v₀·E∞): ω = −2 S_E, v₀ = −2 S_∞ (velocity of the point at the world origin);
   // the end-effector origin t moves with v = v₀ + ω × t.
-  const Eigen::Matrix<T, 3, 1> t = kinematics_detail::translation_of(M);
+  const Eigen::Matrix<T, 3, 1> t = detail::translation_of(M);
   const bool body = frame == JacobianFrame::body;
   const Eigen::Matrix<T, 3, 3> R =
-      body ? kinematics_detail::rotation_of(M) : Eigen::Matrix<T, 3, 3>::Identity();
+      body ? detail::rotation_of(M) : Eigen::Matrix<T, 3, 3>::Identity();
   for (Eigen::Index i = 0; i < screws.cols(); ++i) {
     const T wx = T(-2) * screws(0, i), wy = T(-2) * screws(1, i), wz = T(-2) * screws(2, i);
     const T vx = T(-2) * screws(3, i) + (wy * t[2] - wz * t[1]);
@@ -486,7 +482,7 @@ template <class Derived>
 typename Chain<T, N>::Motors Chain<T, N>::link_motors(const Eigen::MatrixBase<Derived>& q) const {
   check_size(q);
   Motors out{};
-  kinematics_detail::resize(out, static_cast<std::size_t>(dof()));
+  detail::resize(out, static_cast<std::size_t>(dof()));
   (void)forward(q, out.data(), nullptr);
   return out;
 }
@@ -536,7 +532,7 @@ Motor<T> Chain<T, N>::frame_motor(const Eigen::MatrixBase<Derived>& q,
     body = frames_[static_cast<std::size_t>(index)].body;
   }
   Motors links{};
-  kinematics_detail::resize(links, static_cast<std::size_t>(dof()));
+  detail::resize(links, static_cast<std::size_t>(dof()));
   Eigen::Matrix<T, 6, N> screws(6, dof());
   const Motor<T> tool = forward(q, links.data(), screws.data());
   const Motor<T> M = index >= 0            ? frame_motor(links, index)
@@ -559,7 +555,7 @@ void Chain<T, N>::evaluate(const Eigen::MatrixBase<Derived>& q,
   check_size(q);
   const Eigen::Index n = dof();
   const bool need_screws = what.motor_jacobian || what.geometric_jacobian;
-  if (what.link_motors) kinematics_detail::resize(out.link_motors, static_cast<std::size_t>(n));
+  if (what.link_motors) detail::resize(out.link_motors, static_cast<std::size_t>(n));
   if (need_screws && out.joint_screws.cols() != n) out.joint_screws.resize(6, n);
   out.end_effector = forward(q, what.link_motors ? out.link_motors.data() : nullptr,
                              need_screws ? out.joint_screws.data() : nullptr);

@@ -13,11 +13,11 @@
 #include "conga/algebra/motor.hpp"
 #include "conga/algebra/products.hpp"
 #include "conga/algebra/types.hpp"
-#include "conga/kinematics/impl/inline.hpp"
+#include "conga/common/detail/scalar.hpp"
+#include "conga/kinematics/detail/inline.hpp"
 #include "conga/kinematics/motor_parts.hpp"
-#include "conga/kinematics/scalar.hpp"
 
-namespace conga::kinematics_detail {
+namespace conga::detail {
 
 enum class FactorKind : unsigned char { none, x, y, z, general };
 
@@ -129,4 +129,4 @@ CONGA_KINEMATICS_ALWAYS_INLINE Motor<T> times(const Motor<T>& P, const SparseMot
   return out;
 }
 
-}  // namespace conga::kinematics_detail
+}  // namespace conga::detail

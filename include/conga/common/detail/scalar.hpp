@@ -1,9 +1,9 @@
 #pragma once
-/// Scalar helpers for the kinematics module: the value part of a scalar (double, float or an
-/// autodiff type such as ceres::Jet), for checks that must not depend on derivatives.
+/// The value part of a scalar (double, float or an autodiff type such as ceres::Jet), for checks
+/// that must not depend on derivatives. Part of the common layer: every module may include it.
 #include <type_traits>
 
-namespace conga::kinematics_detail {
+namespace conga::detail {
 
 /// The real value of a scalar: itself for arithmetic types, `.a` (recursively) for ceres::Jet
 /// and other dual-number types that follow its layout.
@@ -16,4 +16,4 @@ template <class T>
   }
 }
 
-}  // namespace conga::kinematics_detail
+}  // namespace conga::detail
