@@ -1,5 +1,7 @@
 // Batch forward kinematics over an (n, dof) array: one C++ loop, the GIL released, optionally
 // split over several threads. Each row gives the same bits as the single call on that row.
+#include <string>
+
 #include <nanobind/stl/pair.h>
 
 #include "common.hpp"
@@ -15,14 +17,14 @@ using RowMajorBlock =
 template <class C>
 using ConfigMap = Eigen::Map<const typename C::Configuration>;
 
-OutArray fk_batch(const PyChain& c, const BatchArray& Q, int threads) {
+OutArray fk_batch(const PyChain& c, const BatchArray& Q, int threads, nb::handle out_motors) {
   return std::visit(
       [&](const auto& chain) {
         using C = std::decay_t<decltype(chain)>;
         const Eigen::Index dof = chain.dof();
         const double* q = checked_batch(Q, dof, "fk_batch: Q");
         const std::size_t n = Q.shape(0);
-        OutBuffer out = new_array({n, 8});
+        OutBuffer out = output_array(out_motors, {n, 8}, q, n * dof, "fk_batch: out");
         parallel_for(n, threads, [&](std::size_t begin, std::size_t end) {
           for (std::size_t i = begin; i < end; ++i) {
             const Motor<double> M = chain.end_effector(ConfigMap<C>(q + i * dof, dof));
@@ -57,19 +59,37 @@ struct GeometricJacobianKind {
 
 /// Motors (n, 8) and Jacobians (n, Kind::rows, dof) of every row of Q.
 template <class Kind>
-std::pair<OutArray, OutArray> jacobian_batch(
-    const PyChain& c, const BatchArray& Q, JacobianFrame frame, int threads, const char* what) {
+std::pair<OutArray, OutArray> jacobian_batch(const PyChain& c,
+                                             const BatchArray& Q,
+                                             JacobianFrame frame,
+                                             int threads,
+                                             nb::handle out,
+                                             const char* what) {
   return std::visit(
       [&](const auto& chain) {
         using C = std::decay_t<decltype(chain)>;
         constexpr int N = C::joints_at_compile_time;
         constexpr int R = Kind::rows;
         const Eigen::Index dof = chain.dof();
-        const double* q = checked_batch(Q, dof, what);
+        const std::string q_name = std::string(what) + ": Q",
+                          out_name = std::string(what) + ": out";
+        const double* q = checked_batch(Q, dof, q_name.c_str());
         const std::size_t n = Q.shape(0);
-        OutBuffer motors = new_array({n, 8});
-        OutBuffer jacobians =
-            new_array({n, static_cast<std::size_t>(R), static_cast<std::size_t>(dof)});
+        nb::handle out_motors = nb::none(), out_jacobians = nb::none();
+        if (!out.is_none()) {
+          if (!nb::isinstance<nb::tuple>(out) || nb::len(out) != 2)
+            throw nb::type_error(
+                (std::string(what) + ": out must be None or a tuple (motors, jacobians)").c_str());
+          out_motors = out[0];
+          out_jacobians = out[1];
+        }
+        const std::size_t input = n * static_cast<std::size_t>(dof);
+        OutBuffer motors = output_array(out_motors, {n, 8}, q, input, out_name.c_str());
+        OutBuffer jacobians = output_array(
+            out_jacobians, {n, static_cast<std::size_t>(R), static_cast<std::size_t>(dof)}, q,
+            input, out_name.c_str());
+        if (motors.data < jacobians.data + n * R * dof && jacobians.data < motors.data + n * 8)
+          throw std::invalid_argument(std::string(what) + ": the two output arrays overlap");
         parallel_for(n, threads, [&](std::size_t begin, std::size_t end) {
           typename Kind::template Matrix<C> J(R, dof);
           for (std::size_t i = begin; i < end; ++i) {
@@ -85,30 +105,34 @@ std::pair<OutArray, OutArray> jacobian_batch(
 
 std::pair<OutArray, OutArray> fk_jacobian_batch(const PyChain& c,
                                                 const BatchArray& Q,
-                                                int threads) {
-  return jacobian_batch<MotorJacobianKind>(c, Q, JacobianFrame::world_aligned, threads,
-                                           "fk_jacobian_batch: Q");
+                                                int threads,
+                                                nb::handle out) {
+  return jacobian_batch<MotorJacobianKind>(c, Q, JacobianFrame::world_aligned, threads, out,
+                                           "fk_jacobian_batch");
 }
 
-std::pair<OutArray, OutArray> fk_geometric_batch(const PyChain& c,
-                                                 const BatchArray& Q,
-                                                 JacobianFrame frame,
-                                                 int threads) {
-  return jacobian_batch<GeometricJacobianKind>(c, Q, frame, threads, "fk_geometric_batch: Q");
+std::pair<OutArray, OutArray> fk_geometric_batch(
+    const PyChain& c, const BatchArray& Q, JacobianFrame frame, int threads, nb::handle out) {
+  return jacobian_batch<GeometricJacobianKind>(c, Q, frame, threads, out, "fk_geometric_batch");
 }
 
 }  // namespace
 
 void bind_batch(nb::module_& m) {
   m.def("fk_batch", &fk_batch, nb::arg("chain"), nb::arg("Q"), nb::arg("threads") = 1,
+        nb::arg("out").none() = nb::none(),
         "End-effector motors of every row of Q (n, dof) float64 C-contiguous: (n, 8). Runs "
-        "without the GIL; threads = 0 uses one thread per core.");
+        "without the GIL; threads = 0 uses one thread per core. out: an (n, 8) float64 "
+        "C-contiguous array to write into (and return) instead of a new one.");
   m.def("fk_jacobian_batch", &fk_jacobian_batch, nb::arg("chain"), nb::arg("Q"),
-        nb::arg("threads") = 1,
-        "Motors (n, 8) and analytic Jacobians dM/dq (n, 8, dof) of every row of Q.");
+        nb::arg("threads") = 1, nb::arg("out").none() = nb::none(),
+        "Motors (n, 8) and analytic Jacobians dM/dq (n, 8, dof) of every row of Q. out: a tuple "
+        "(motors, jacobians) of arrays of those shapes to reuse (new memory costs page faults).");
   m.def("fk_geometric_batch", &fk_geometric_batch, nb::arg("chain"), nb::arg("Q"),
         nb::arg("frame") = JacobianFrame::world_aligned, nb::arg("threads") = 1,
-        "Motors (n, 8) and geometric Jacobians (n, 6, dof), rows [linear; angular].");
+        nb::arg("out").none() = nb::none(),
+        "Motors (n, 8) and geometric Jacobians (n, 6, dof), rows [linear; angular]; out as for "
+        "fk_jacobian_batch.");
 }
 
 }  // namespace conga::python

@@ -64,6 +64,38 @@ OutBuffer new_array(std::initializer_list<std::size_t> shape) {
   return out;
 }
 
+OutBuffer output_array(nb::handle given,
+                       std::initializer_list<std::size_t> shape,
+                       const double* input,
+                       std::size_t input_count,
+                       const char* what) {
+  if (given.is_none()) return new_array(shape);
+  std::string expected;
+  for (std::size_t s : shape) expected += (expected.empty() ? "(" : ", ") + std::to_string(s);
+  expected += ")";
+  if (!PyArray_Check(given.ptr()))
+    throw nb::type_error((std::string(what) + ": expected a NumPy array or None").c_str());
+  auto* a = reinterpret_cast<PyArrayObject*>(given.ptr());
+  if (PyArray_TYPE(a) != NPY_DOUBLE || !PyArray_ISNOTSWAPPED(a))
+    throw nb::type_error((std::string(what) + ": expected a float64 array").c_str());
+  bool same_shape = PyArray_NDIM(a) == static_cast<int>(shape.size());
+  int i = 0;
+  for (std::size_t s : shape)
+    same_shape =
+        same_shape && i < PyArray_NDIM(a) && PyArray_DIM(a, i++) == static_cast<npy_intp>(s);
+  if (!same_shape) throw std::invalid_argument(std::string(what) + ": expected shape " + expected);
+  if (!PyArray_IS_C_CONTIGUOUS(a) || !PyArray_ISALIGNED(a) || !PyArray_ISWRITEABLE(a))
+    throw std::invalid_argument(std::string(what) +
+                                ": expected a writable, aligned C-contiguous array");
+  OutBuffer out;
+  out.data = static_cast<double*>(PyArray_DATA(a));
+  const std::size_t count = static_cast<std::size_t>(PyArray_SIZE(a));
+  if (count > 0 && input_count > 0 && out.data < input + input_count && input < out.data + count)
+    throw std::invalid_argument(std::string(what) + ": overlaps the input array");
+  out.array.object = nb::borrow(given);
+  return out;
+}
+
 nb::object new_numpy(int ndim, const Py_ssize_t* shape, double** data) {
   npy_intp dims[3];
   for (int i = 0; i < ndim; ++i) dims[i] = static_cast<npy_intp>(shape[i]);

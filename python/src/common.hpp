@@ -114,6 +114,14 @@ struct OutBuffer {
   OutArray array;
 };
 OutBuffer new_array(std::initializer_list<std::size_t> shape);
+/// A caller's output array for a batch call (`out=`): float64, C-contiguous, aligned, writable,
+/// of exactly `shape`, and not overlapping [input, input + input_count). TypeError/ValueError
+/// naming `what` otherwise. None gives a new array.
+OutBuffer output_array(nb::handle given,
+                       std::initializer_list<std::size_t> shape,
+                       const double* input,
+                       std::size_t input_count,
+                       const char* what);
 
 /// Runs body(begin, end) over [0, n) split into `threads` contiguous parts (0: one per core),
 /// without the GIL. Exceptions from any part are rethrown after all parts have ended.

@@ -8,6 +8,7 @@
 #include <cstring>
 #include <numbers>
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -37,7 +38,7 @@ Eigen::Matrix<double, 7, 1> config(int k) {
   return q;
 }
 
-/// Nanoseconds per call of f (best of 5 rounds of `calls` calls); `sink` keeps the work alive.
+/// Nanoseconds per call of f (best of 5 rounds of `calls` calls); f keep()s its results.
 template <class F>
 double time_ns(F&& f, int calls = 200000) {
   double best = 1e300;
@@ -51,7 +52,12 @@ double time_ns(F&& f, int calls = 200000) {
   return best;
 }
 
-volatile double sink = 0.0;
+/// Makes the compiler assume that all of *p is read here, so that no part of a result the loop
+/// does not otherwise use (most of a Jacobian) is optimised away.
+template <class T>
+void keep(const T& value) {
+  asm volatile("" : : "r"(&value) : "memory");
+}
 
 /// `--time`: the C++ cost of the calls benchmarks/python/bench_python.py times from Python.
 int time_calls() {
@@ -61,11 +67,14 @@ int time_calls() {
   Eigen::Matrix<double, 8, 7> J;
   std::printf("fk %.1f\n", time_ns([&](int i) {
                 q[0] = 1e-9 * (i & 1);
-                sink = sink + panda.end_effector(q)[0];
+                const Motor<double> M = panda.end_effector(q);
+                keep(M);
               }));
   std::printf("fk_jacobian %.1f\n", time_ns([&](int i) {
                 q[0] = 1e-9 * (i & 1);
-                sink = sink + panda.end_effector(q, &J)[0] + J(3, 3);
+                const Motor<double> M = panda.end_effector(q, &J);
+                keep(M);
+                keep(J);
               }));
   cdts::DualArmWorkspace<double, 7, 7> ws(cdts::DualArm<double, 7, 7>(rig.arm1, rig.arm2));
   Eigen::Matrix<double, 14, 1> q2;
@@ -73,15 +82,40 @@ int time_calls() {
   std::printf("relative_absolute_jacobians %.1f\n", time_ns([&](int i) {
                 q2[0] = 1e-9 * (i & 1);
                 ws.set_configuration(q2);
-                sink =
-                    sink + ws.relative_motor_jacobian()(0, 0) + ws.absolute_motor_jacobian()(0, 0);
+                keep(ws.relative_motor_jacobian());
+                keep(ws.absolute_motor_jacobian());
               }));
+  {
+    // The loop fk_jacobian_batch runs, in C++: 200000 configurations spread over the joint
+    // ranges, the motors and row-major Jacobians written into preallocated arrays.
+    constexpr int rows = 200000;
+    std::vector<double> Q(7 * rows), motors(8 * rows), jacobians(56 * rows);
+    const auto lower = panda.lower_limits(), upper = panda.upper_limits();
+    for (int i = 0; i < rows; ++i)
+      for (int j = 0; j < 7; ++j)
+        Q[7 * i + j] = lower[j] + (upper[j] - lower[j]) * (0.5 + 0.5 * std::sin(1.3 * i + 2.1 * j));
+    const double ns = time_ns(
+        [&](int) {
+          for (int i = 0; i < rows; ++i) {
+            const Motor<double> M =
+                panda.end_effector(Eigen::Map<const Eigen::Matrix<double, 7, 1>>(&Q[7 * i]), &J);
+            std::copy(M.c.begin(), M.c.end(), &motors[8 * i]);
+            Eigen::Map<Eigen::Matrix<double, 8, 7, Eigen::RowMajor>> row(&jacobians[56 * i]);
+            row = J;
+          }
+          keep(motors);
+          keep(jacobians);
+        },
+        1);
+    std::printf("fk_jacobian_loop %.1f\n", ns / rows);
+  }
   auto model = dynamics::model_from_chain(rig.arm1);
   dynamics::Data<double, 7> data(model);
   const Eigen::Matrix<double, 7, 1> zero = Eigen::Matrix<double, 7, 1>::Zero();
   std::printf("rnea %.1f\n", time_ns([&](int i) {
                 q[0] = 1e-9 * (i & 1);
-                sink = sink + dynamics::rnea(model, data, q, zero, zero)[0];
+                const auto tau = dynamics::rnea(model, data, q, zero, zero);
+                keep(tau);
               }));
   return 0;
 }

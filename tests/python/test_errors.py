@@ -176,3 +176,40 @@ def test_urdf_errors(tmp_path):
         conga.load_urdf_string("<robot name='x'><link name='a'/>")
     with pytest.raises(ValueError, match="tip"):
         conga.load_urdf_string(THREE_JOINTS, tip_link="nowhere")
+
+
+def test_batch_out_arrays(panda):
+    Q = np.stack([conga.franka_panda_home()] * 5)
+    motors, jacobians = conga.fk_jacobian_batch(panda, Q)
+    M, J = np.empty((5, 8)), np.empty((5, 8, 7))
+    M2, J2 = conga.fk_jacobian_batch(panda, Q, out=(M, J), threads=2)
+    assert M2 is M and J2 is J
+    assert np.array_equal(M, motors) and np.array_equal(J, jacobians)
+    out = np.empty((5, 8))
+    assert conga.fk_batch(panda, Q, out=out) is out and np.array_equal(out, motors)
+    G = np.empty((5, 6, 7))
+    _, G2 = conga.fk_geometric_batch(panda, Q, out=(np.empty((5, 8)), G))
+    assert G2 is G
+    with pytest.raises(ValueError, match="expected shape \\(5, 8\\)"):
+        conga.fk_batch(panda, Q, out=np.empty((4, 8)))
+    with pytest.raises(TypeError, match="float64"):
+        conga.fk_batch(panda, Q, out=np.empty((5, 8), dtype=np.float32))
+    with pytest.raises(ValueError, match="C-contiguous"):
+        conga.fk_batch(panda, Q, out=np.empty((8, 5)).T)
+    frozen = np.empty((5, 8))
+    frozen.flags.writeable = False
+    with pytest.raises(ValueError, match="writable"):
+        conga.fk_batch(panda, Q, out=frozen)
+    with pytest.raises(TypeError, match="tuple"):
+        conga.fk_jacobian_batch(panda, Q, out=M)
+    with pytest.raises(TypeError, match="NumPy array"):
+        conga.fk_jacobian_batch(panda, Q, out=(M, [1.0]))
+    shared = np.empty(40 + 280)
+    with pytest.raises(ValueError, match="overlap"):
+        conga.fk_jacobian_batch(panda, Q, out=(shared[:40].reshape(5, 8),
+                                               shared[20:300].reshape(5, 8, 7)))
+    big = np.empty(5 * 7 + 5 * 8)
+    Qv = big[:35].reshape(5, 7)
+    Qv[:] = Q
+    with pytest.raises(ValueError, match="overlaps the input"):
+        conga.fk_batch(panda, Qv, out=big[:40].reshape(5, 8))
