@@ -90,3 +90,46 @@ def test_chain_copies_are_independent():
     # The rig hands out copies: mounting one does not move the rig's arm.
     assert np.allclose(rig.arm1.base.translation(), [0, -0.5, 1])
     assert np.allclose(a.base.translation(), [0, 0, 0])
+
+
+def test_ocp_model_outlives_its_workspace_and_residuals():
+    rig = conga.dual_panda_rig()
+    q = conga.plate_grasp_configuration(rig)
+    ws = conga.DualArmWorkspace(rig.arm1, rig.arm2)
+    ws.set_configuration(q)
+    target = conga.Motor.from_translation([0.0, 0.0, 0.01]) * ws.absolute_motor()
+    model = conga.OcpModel(4, 0.01)
+    residual = conga.motor_target_residual(ws, conga.Motion.absolute, target)
+    model.add_residual(residual)
+    refs = [weakref.ref(x) for x in (rig, ws, residual)]
+    del rig, ws, residual
+    gc.collect()
+    assert all(r() is None for r in refs)
+    x0 = np.concatenate([q, np.zeros(14)])
+    first = conga.IlqrSolver().solve(model, x0)
+    assert first.final_cost < first.initial_cost
+
+
+def test_ocp_python_term_cycles_are_collected():
+    model = conga.OcpModel(2, 0.01)
+    model.add_python_residual(1, lambda node, q, j: model.horizon and None)  # refers to model
+    ref = weakref.ref(model)
+    del model
+    gc.collect()
+    assert ref() is None
+
+
+def test_sim_objects_outlive_the_rig():
+    rig = conga.dual_panda_rig()
+    q = conga.plate_grasp_configuration(rig)
+    plant = conga.RigidPlatePlant(conga.RigidPlatePlantOptions(), rig)
+    controller = conga.PlateBalanceController(rig, q)
+    ref = weakref.ref(rig)
+    del rig
+    gc.collect()
+    assert ref() is None
+    settings = conga.PlateBalanceSettings()
+    settings.duration = 0.05
+    settings.push = None
+    run = conga.run_plate_balance(plant, controller, q, settings)
+    assert not run.aborted and run.metrics.mpc_ticks == 5
