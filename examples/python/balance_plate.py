@@ -3,8 +3,9 @@ in C++: two simulated Pandas lift a 1 kg plate 20 cm and hold it level, MPC at 1
 horizon 10) feeding inverse dynamics at 1 kHz; a 20 N push on hand 1 at t = 3 s for 0.5 s, one
 arm yields and the other adapts while the plate stays level.
 
-    python examples/python/balance_plate.py [--duration 6] [--no-push] [--plant own|mujoco]
-                                            [--noise STD] [--seed N] [--png last_frame.png]
+    python examples/python/balance_plate.py [--duration 6] [--push 1 20 0 0 3 0.5 | --no-push]
+                                            [--plant own|mujoco] [--noise STD] [--seed N]
+                                            [--plate-mass KG] [--png last_frame.png]
 
 Checks the C++ example's claims (the lift 200 +- 5 mm; during the hold a tilt <= 1 deg and grasp
 errors <= 2 mm / 0.01 rad; during the push a peak tilt <= 5 deg and <= 1 deg one second after
@@ -23,6 +24,9 @@ import conga
 def parse():
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     p.add_argument("--duration", type=float, default=6.0, help="simulated seconds")
+    p.add_argument("--push", nargs=6, metavar=("HAND", "FX", "FY", "FZ", "START", "LENGTH"),
+                   help="HAND 1, 2 or plate; force [N] in world axes; window [s] (default: hand "
+                   "1, (20, 0, 0) N at 3 s for 0.5 s)")
     p.add_argument("--no-push", action="store_true", help="an undisturbed run")
     p.add_argument("--plant", choices=["own", "mujoco"], default="own")
     p.add_argument("--noise", type=float, default=0.0, help="sigma of the measured q [rad]")
@@ -32,6 +36,21 @@ def parse():
     a = p.parse_args()
     if not (0.0 < a.duration <= 3600.0) or not (a.plate_mass > 0.0) or not (a.noise >= 0.0):
         p.error("--duration must be in (0, 3600], --plate-mass > 0, --noise >= 0")
+    a.disturbance = None
+    if not a.no_push:
+        hand, *numbers = a.push or ["1", "20", "0", "0", "3", "0.5"]
+        targets = {"1": conga.DisturbanceTarget.hand1, "2": conga.DisturbanceTarget.hand2,
+                   "plate": conga.DisturbanceTarget.plate}
+        try:
+            fx, fy, fz, start, length = (float(x) for x in numbers)
+        except ValueError:
+            p.error("--push: FX FY FZ START LENGTH must be numbers")
+        if hand not in targets or not all(math.isfinite(x) for x in (fx, fy, fz, start, length)) \
+                or length < 0.0:
+            p.error("--push: HAND is 1, 2 or plate; finite numbers; LENGTH >= 0")
+        a.disturbance = conga.Disturbance(targets[hand], start, length, [fx, fy, fz])
+    elif a.push:
+        p.error("--push and --no-push exclude each other")
     return a
 
 
@@ -64,9 +83,7 @@ def main():
     controller = conga.PlateBalanceController(rig, q0, parameters)
     settings = conga.PlateBalanceSettings()
     settings.duration = a.duration
-    push = None
-    if not a.no_push:
-        push = conga.Disturbance(conga.DisturbanceTarget.hand1, 3.0, 0.5, [20.0, 0.0, 0.0])
+    push = a.disturbance
     settings.push = push
     print("balance_plate.py: lift %.0f cm, hold, %s; %.1f s simulated at 1 kHz, MPC at 100 Hz, "
           "on %s" % (100 * parameters.lift_height, "push on one hand" if push else "no push",

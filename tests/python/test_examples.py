@@ -27,7 +27,15 @@ def test_balance_plate_claims_hold():
                          text=True, timeout=300, cwd=os.path.dirname(os.path.abspath(__file__)))
     assert run.returncode == 0, run.stdout + run.stderr
     assert "claims: hold" in run.stdout and "not judged" not in run.stdout, run.stdout
-    for bad in (["--duration", "-1"], ["--plant", "bogus"]):
+    # An absurd push or plate ends with failed claims and a status, not a crash or a NaN.
+    for args in (["--push", "1", "1e6", "0", "0", "0.5", "0.2", "--duration", "1.5"],
+                 ["--plate-mass", "300", "--duration", "2"]):
+        run = subprocess.run([sys.executable, path] + args, capture_output=True, text=True,
+                             timeout=120)
+        assert run.returncode == 1, args + [run.stdout, run.stderr]
+        assert "claims: FAIL" in run.stdout and "nan" not in run.stdout, run.stdout
+    for bad in (["--duration", "-1"], ["--plant", "bogus"], ["--push", "3", "1", "0", "0", "1", "1"],
+                ["--push", "1", "1", "0"], ["--plate-mass", "0"], ["--duration", "nan"]):
         run = subprocess.run([sys.executable, path] + bad, capture_output=True, text=True,
                              timeout=60)
         assert run.returncode == 2, run.stdout + run.stderr
