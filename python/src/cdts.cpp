@@ -157,27 +157,25 @@ void bind_cdts(nb::module_& m) {
       .CONGA_WS_GETTER("motor1", Motor<double>(ws.motor1()), "M1 (world frame).")
       .CONGA_WS_GETTER("motor2", Motor<double>(ws.motor2()), "M2 (world frame).")
       .CONGA_WS_GETTER("relative_motor", Motor<double>(ws.relative_motor()), "M_r = M2~ M1.")
-      .CONGA_WS_GETTER("relative_motor_jacobian", Eigen::MatrixXd(ws.relative_motor_jacobian()),
+      .CONGA_WS_GETTER("relative_motor_jacobian", numpy_of(ws.relative_motor_jacobian()),
                        "dM_r/dq, 8 x dof.")
       .CONGA_WS_CHART("absolute_motor", Motor<double>(ws.absolute_motor(chart)), "M_a.")
-      .CONGA_WS_CHART("absolute_motor_jacobian", Eigen::MatrixXd(ws.absolute_motor_jacobian(chart)),
+      .CONGA_WS_CHART("absolute_motor_jacobian", numpy_of(ws.absolute_motor_jacobian(chart)),
                       "dM_a/dq, 8 x dof.")
       .CONGA_WS_CHART("absolute_translator",
                       Eigen::Vector4d(Eigen::Map<const Eigen::Vector4d>(
                           ws.absolute_translator(chart).c.data())),
                       "T_a coefficients {1, e1inf, e2inf, e3inf}.")
       .CONGA_WS_CHART("absolute_translator_jacobian",
-                      Eigen::MatrixXd(ws.absolute_translator_jacobian(chart)), "dT_a/dq, 4 x dof.")
+                      numpy_of(ws.absolute_translator_jacobian(chart)), "dT_a/dq, 4 x dof.")
       .CONGA_WS_GETTER("point1", to_dense(ws.point1()), "X1 = M1 e0 M1~.")
       .CONGA_WS_GETTER("point2", to_dense(ws.point2()), "X2.")
-      .CONGA_WS_GETTER("point1_jacobian", Eigen::MatrixXd(ws.point1_jacobian()),
-                       "dX1/dq1, 5 x dof1.")
-      .CONGA_WS_GETTER("point2_jacobian", Eigen::MatrixXd(ws.point2_jacobian()),
-                       "dX2/dq2, 5 x dof2.")
+      .CONGA_WS_GETTER("point1_jacobian", numpy_of(ws.point1_jacobian()), "dX1/dq1, 5 x dof1.")
+      .CONGA_WS_GETTER("point2_jacobian", numpy_of(ws.point2_jacobian()), "dX2/dq2, 5 x dof2.")
       .CONGA_WS_GETTER("cooperative_pointpair", to_dense(ws.cooperative_pointpair()),
                        "P = X1 ^ X2.")
       .CONGA_WS_GETTER("cooperative_pointpair_jacobian",
-                       Eigen::MatrixXd(ws.cooperative_pointpair_jacobian()), "dP/dq, 10 x dof.")
+                       numpy_of(ws.cooperative_pointpair_jacobian()), "dP/dq, 10 x dof.")
       .def(
           "motor",
           [](const PyWorkspace& w, cdts::Motion motion, cdts::Chart chart) {
@@ -189,7 +187,7 @@ void bind_cdts(nb::module_& m) {
           "motor_jacobian",
           [](const PyWorkspace& w, cdts::Motion motion, cdts::Chart chart) {
             return visit(w, [&](auto& ws) {
-              return Eigen::MatrixXd(configured(ws).motor_jacobian(motion, chart));
+              return numpy_of(configured(ws).motor_jacobian(motion, chart));
             });
           },
           nb::arg("motion"), nb::arg("chart") = cdts::Chart::decoupled,
@@ -198,7 +196,7 @@ void bind_cdts(nb::module_& m) {
           "relative_twist_jacobian",
           [](const PyWorkspace& w, JacobianFrame frame) {
             return visit(w, [&](auto& ws) {
-              return Eigen::MatrixXd(configured(ws).relative_twist_jacobian(frame));
+              return numpy_of(configured(ws).relative_twist_jacobian(frame));
             });
           },
           nb::arg("frame") = JacobianFrame::world_aligned)
@@ -206,7 +204,7 @@ void bind_cdts(nb::module_& m) {
           "absolute_twist_jacobian",
           [](const PyWorkspace& w, cdts::Chart chart, JacobianFrame frame) {
             return visit(w, [&](auto& ws) {
-              return Eigen::MatrixXd(configured(ws).absolute_twist_jacobian(chart, frame));
+              return numpy_of(configured(ws).absolute_twist_jacobian(chart, frame));
             });
           },
           nb::arg("chart") = cdts::Chart::decoupled,

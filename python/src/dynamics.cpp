@@ -128,9 +128,8 @@ void bind_dynamics(nb::module_& m) {
       .def(
           "mass_matrix",
           [](PyModel& p, const VectorArg& q) {
-            return visit(p, [&](auto& md) {
-              return Eigen::MatrixXd(dynamics::mass_matrix(md.model, md.data, q));
-            });
+            return visit(
+                p, [&](auto& md) { return numpy_of(dynamics::mass_matrix(md.model, md.data, q)); });
           },
           nb::arg("q"), "M(q) (CRBA), dof x dof.")
       .def(
