@@ -866,4 +866,23 @@ void IlqrSolver<NQ, NX, NU>::solve(const Model& model, const State& x0, IlqrSumm
   summary.active_control_limits = active;
 }
 
+// The problem sizes conga::precompiled compiles the iLQR solver and its model for: the dual-arm
+// MPC of eq. 26 (14 joints, state 28: conga::sim's plate controller) and run-time sizes (any
+// other problem, at the cost of heap-sized blocks). Each size costs the library ~20 s of
+// compiler time, so fixed sizes are added only where a component uses them. One list for the
+// declarations below and src/precompiled/ilqr.cpp.
+#define CONGA_OPTIM_PRECOMPILED_ILQR_SIZES(X) \
+  X(14, 28, 14) X(Eigen::Dynamic, Eigen::Dynamic, Eigen::Dynamic)
+
+#if defined(CONGA_PRECOMPILED)
+// A program linking conga::precompiled does not compile the solver's passes for these sizes: with
+// fixed 28 x 28 blocks, the backward and forward passes are the largest instantiation of a
+// dual-arm MPC program (docs/benchmarks.md, compile time).
+#define CONGA_OPTIM_EXTERN_ILQR(NQ, NX, NU)   \
+  extern template class OcpModel<NQ, NX, NU>; \
+  extern template class IlqrSolver<NQ, NX, NU>;
+CONGA_OPTIM_PRECOMPILED_ILQR_SIZES(CONGA_OPTIM_EXTERN_ILQR)
+#undef CONGA_OPTIM_EXTERN_ILQR
+#endif
+
 }  // namespace conga::optim
