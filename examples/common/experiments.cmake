@@ -34,4 +34,7 @@ function(conga_add_example_experiments)
       ${dir}/experiments/align_axes_experiment.cpp
       ${dir}/experiments/reach_plane_experiment.cpp)
   conga_example_experiment_setup(conga_example_experiments)
+  if(CONGA_COMPONENT_OPTIONS)  # the experiments' solves, like the components (src/CMakeLists.txt)
+    target_compile_options(conga_example_experiments PRIVATE ${CONGA_COMPONENT_OPTIONS})
+  endif()
 endfunction()
