@@ -20,18 +20,22 @@ if(CONGA_TEST_PCH)
       <optional> <random> <sstream> <stdexcept> <string> <string_view> <vector>)
 endif()
 
-# conga_add_test(<name> SOURCES <files...> [LIBS <targets...>] [LABELS <labels...>] [NO_PCH])
+# conga_add_test(<name> SOURCES <files...> [LIBS <targets...>] [LABELS <labels...>] [COST <n>]
+#                [NO_PCH])
 # One executable from the given test files (most modules group theirs: conga_add_test_group
 # below). NO_PCH: for
 # a test that configures Eigen before including it (the allocation tests define
 # EIGEN_RUNTIME_NO_MALLOC, tests/common/allocation_counter.hpp), which a precompiled Eigen
-# would precede. LABELS go to
+# would precede. COST (ctest's scheduling weight, given to each of the program's tests): ctest
+# starts the costliest tests first, and on a fresh build tree, with no timings recorded yet, only
+# this tells it which programs hold the minute-long simulation runs, which would otherwise start
+# last and run alone on one core. LABELS go to
 # every test of the executable; the label `concurrency` also adds the executable to the target
 # conga_concurrency_tests, which CI's ThreadSanitizer stage builds and runs (ctest -L concurrency).
 find_package(Threads REQUIRED)
 add_custom_target(conga_concurrency_tests)
 function(conga_add_test name)
-  cmake_parse_arguments(ARG "NO_PCH" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "NO_PCH" "COST" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   # conga::precompiled: the common instantiations come from the library (CONGA_PRECOMPILED), as in
   # a user's program that links it; tests/umbrella and tests/install check the header-only path.
@@ -44,18 +48,21 @@ function(conga_add_test name)
   if(CONGA_TEST_PCH AND NOT ARG_NO_PCH)
     target_precompile_headers(${name} REUSE_FROM conga_test_pch)
   endif()
+  set(properties TIMEOUT 600)
   if(ARG_LABELS)
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS "${ARG_LABELS}")
-  else()
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+    list(APPEND properties LABELS "${ARG_LABELS}")
   endif()
+  if(ARG_COST)
+    list(APPEND properties COST ${ARG_COST})
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ${properties})
   if("concurrency" IN_LIST ARG_LABELS)
     target_link_libraries(${name} PRIVATE Threads::Threads)
     add_dependencies(conga_concurrency_tests ${name})
   endif()
 endfunction()
 
-# conga_add_test_group(<name> TESTS <stems...> [LIBS <targets...>])
+# conga_add_test_group(<name> TESTS <stems...> [LIBS <targets...>] [COST <n>] [BATCH <n>])
 # One executable for several test files <stem>_test.cpp of a module (each still mirrors one
 # header). With CONGA_TEST_UNITY (default ON) CMake compiles them in unity batches of
 # CONGA_TEST_UNITY_BATCH files: the files of a module instantiate the same templates (the
@@ -63,17 +70,26 @@ endfunction()
 # optimises once instead of once per file, and one program links instead of one per file. The
 # 15 cdts test files took 280 s of g++ CPU one by one and 181 s as one unity file
 # (docs/benchmarks.md, compile time). A test file must therefore keep its helpers in an anonymous
-# namespace under names that are its own. Tests that must stay alone (NO_PCH allocation tests,
+# namespace under names that are its own. BATCH lowers the batch size for a module whose files are
+# each heavy: g++'s time grows faster than the size of a unity file there (the 8 optim files took
+# 277 s as one batch against about 160 s one by one). Tests that must stay alone (NO_PCH allocation tests,
 # the `concurrency` ones) use conga_add_test.
 option(CONGA_TEST_UNITY "Compile the files of a test group in unity batches" ON)
 set(CONGA_TEST_UNITY_BATCH 8 CACHE STRING "Test files per unity batch")
 function(conga_add_test_group name)
-  cmake_parse_arguments(ARG "" "" "TESTS;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "" "COST;BATCH" "TESTS;LIBS" ${ARGN})
   list(TRANSFORM ARG_TESTS APPEND _test.cpp OUTPUT_VARIABLE sources)
-  conga_add_test(${name} SOURCES ${sources} LIBS ${ARG_LIBS})
+  set(cost)
+  if(ARG_COST)
+    set(cost COST ${ARG_COST})
+  endif()
+  conga_add_test(${name} SOURCES ${sources} LIBS ${ARG_LIBS} ${cost})
   if(CONGA_TEST_UNITY)
-    set_target_properties(${name} PROPERTIES UNITY_BUILD ON
-                                             UNITY_BUILD_BATCH_SIZE ${CONGA_TEST_UNITY_BATCH})
+    set(batch ${CONGA_TEST_UNITY_BATCH})
+    if(ARG_BATCH AND ARG_BATCH LESS batch)
+      set(batch ${ARG_BATCH})
+    endif()
+    set_target_properties(${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE ${batch})
   endif()
 endfunction()
 

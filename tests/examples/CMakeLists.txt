@@ -26,7 +26,7 @@ endif()
 # experiments (docs/benchmarks.md, optim): both constraint methods, default options, through the
 # experiments' own functions.
 set(example_programs reach_point reach_circle align_axes reach_plane demo balance_plate)
-conga_add_test_group(examples_tests TESTS ${example_programs} solver_iterations
+conga_add_test_group(examples_tests TESTS ${example_programs} solver_iterations COST 10
                      LIBS nlohmann_json::nlohmann_json)
 conga_example_experiment_setup(examples_tests)
 target_link_libraries(examples_tests PRIVATE conga_example_experiments)

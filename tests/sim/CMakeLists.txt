@@ -1,8 +1,10 @@
 # The sim tests, one file per header (tests mirror include/conga/sim/), in one program, plus the
 # allocation tests, which replace the global allocation functions and so need programs of their
-# own.
+# own. COST: the runs of experiment D are the longest tests (a minute each under the sanitizers),
+# so ctest starts them first.
 conga_add_test_group(sim_tests
-    TESTS plant rigid_plate_plant atomic_file json_writer log plate_balance_run LIBS conga::sim)
+    TESTS plant rigid_plate_plant atomic_file json_writer log plate_balance_run LIBS conga::sim
+    COST 30)
 conga_add_test(sim_plant_allocation_test SOURCES plant_allocation_test.cpp LIBS conga::sim NO_PCH)
 conga_add_test(sim_plate_balance_allocation_test SOURCES plate_balance_allocation_test.cpp
                LIBS conga::sim NO_PCH)
@@ -24,7 +26,7 @@ conga_add_long_test(sim_plate_balance_soak_test plate_balance_soak_test.cpp 3600
 if(TARGET conga::mujoco)
   # mujoco_plant_run: experiment D on MuJoCo and on our plant.
   conga_add_test_group(sim_mujoco_tests
-      TESTS mujoco_mjcf mujoco_model mujoco_plant mujoco_plant_run LIBS conga::mujoco)
+      TESTS mujoco_mjcf mujoco_model mujoco_plant mujoco_plant_run LIBS conga::mujoco COST 60)
   conga_add_test(sim_mujoco_plant_allocation_test SOURCES mujoco_plant_allocation_test.cpp
                  LIBS conga::mujoco NO_PCH)
 endif()
