@@ -90,7 +90,7 @@ TEST(Expression, GradeSelectionComputesOnlyThatGrade) {
   const auto a = test::random_motor(rng);
   const auto X = test::random_multivector<Point<double>>(rng);
   using Full = decltype(a * X * ~a);
-  static_assert((Full::mask & grade_mask(3)) != 0, "structurally, M X M~ has a grade-3 part");
+  static_assert(!empty(Full::mask & grade_mask(3)), "structurally, M X M~ has a grade-3 part");
   const Point<double> p = grade<1>(a * X * ~a);
   const Point<double> q = apply(a, X);
   for (int i = 0; i < 5; ++i) EXPECT_NEAR(p[i], q[i], 1e-14);

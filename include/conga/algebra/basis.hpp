@@ -16,7 +16,9 @@
 namespace conga {
 
 /// A set of basis blades: bit i set <=> blade i (in the order of `blade` below) is present.
-using Mask = std::uint32_t;
+/// A scoped enumeration rather than a plain integer so that compiler messages name the common
+/// types (`Multivector<double, conga::Mask::motor>`); the sets are built with |, & and ~.
+enum class Mask : std::uint32_t;
 
 /// Basis blade indices. Storage inside every multivector follows this order.
 namespace blade {
@@ -198,29 +200,54 @@ constexpr TermList basis_product(int i, int j) {
 }  // namespace detail
 
 /// Mask helpers.
+[[nodiscard]] constexpr std::uint32_t bits_of(Mask m) {
+  return static_cast<std::uint32_t>(m);
+}
+[[nodiscard]] constexpr Mask operator|(Mask a, Mask b) {
+  return Mask(bits_of(a) | bits_of(b));
+}
+[[nodiscard]] constexpr Mask operator&(Mask a, Mask b) {
+  return Mask(bits_of(a) & bits_of(b));
+}
+[[nodiscard]] constexpr Mask operator^(Mask a, Mask b) {
+  return Mask(bits_of(a) ^ bits_of(b));
+}
+[[nodiscard]] constexpr Mask operator~(Mask a) {
+  return Mask(~bits_of(a));
+}
+constexpr Mask& operator|=(Mask& a, Mask b) {
+  return a = a | b;
+}
+constexpr Mask& operator&=(Mask& a, Mask b) {
+  return a = a & b;
+}
+/// Whether the set holds no blade.
+[[nodiscard]] constexpr bool empty(Mask m) {
+  return bits_of(m) == 0u;
+}
 constexpr Mask bit(int blade_index) {
-  return Mask{1} << blade_index;
+  return Mask(std::uint32_t{1} << blade_index);
 }
 constexpr int mask_size(Mask m) {
-  return std::popcount(m);
+  return std::popcount(bits_of(m));
 }
 constexpr bool contains(Mask m, int blade_index) {
-  return (m >> blade_index) & 1u;
+  return (bits_of(m) >> blade_index) & 1u;
 }
 /// Position of a blade inside the storage of a multivector of mask m.
 constexpr int storage_index(Mask m, int blade_index) {
-  return std::popcount(m & (bit(blade_index) - 1u));
+  return std::popcount(bits_of(m) & (bits_of(bit(blade_index)) - 1u));
 }
 /// The blades of grade g.
 constexpr Mask grade_mask(int g) {
-  Mask m = 0;
+  Mask m{};
   for (int i = 0; i < 32; ++i)
     if (detail::grade_of(i) == g) m |= bit(i);
   return m;
 }
 /// Blades that contain e∞ as a factor (a flat is spanned only by these; motors preserve that).
 constexpr Mask infinity_mask() {
-  Mask m = 0;
+  Mask m{};
   for (int i = 0; i < 32; ++i)
     if (detail::basis[i].bits & 16u) m |= bit(i);
   return m;

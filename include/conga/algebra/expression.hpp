@@ -149,7 +149,7 @@ struct ProjectExpr : expression_base {
 
   template <Mask Out>
   [[nodiscard]] constexpr Multivector<scalar_type, Out> eval() const {
-    if constexpr ((Out & ~mask) == 0) {
+    if constexpr (empty(Out & ~mask)) {
       return operand.template eval<Out>();
     } else {
       return operand.template eval<Out & mask>().template eval<Out>();

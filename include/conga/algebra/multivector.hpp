@@ -47,7 +47,7 @@ class Multivector : public expression_base {
   constexpr Multivector(const E& e)  // NOLINT(google-explicit-constructor): expression evaluation
       : c(e.template eval<M>().c) {
     // clang-format on
-    static_assert((E::mask & ~M) == 0,
+    static_assert(empty(E::mask & ~M),
                   "the expression has blades the target type cannot hold; "
                   "select them with grade<k>() or project<Mask>() first");
   }

@@ -64,7 +64,7 @@ constexpr TermList pair_product(ProductKind kind, int i, int j) {
 
 /// Structural result mask of a product: every blade some pair of operand blades reaches.
 constexpr Mask product_mask(ProductKind kind, Mask a, Mask b) {
-  Mask out = 0;
+  Mask out{};
   for (int i = 0; i < 32; ++i) {
     if (!contains(a, i)) continue;
     for (int j = 0; j < 32; ++j) {
@@ -83,7 +83,7 @@ struct ProductTerm {
 };
 
 struct UsedBlades {
-  Mask a = 0, b = 0;
+  Mask a{}, b{};
   int count = 0;
 };
 
@@ -113,7 +113,7 @@ struct ProductTable {
 
   static constexpr std::array<ProductTerm, static_cast<std::size_t>(used.count)> make() {
     std::array<ProductTerm, static_cast<std::size_t>(used.count)> terms{};
-    Mask written = 0;
+    Mask written{};
     int n = 0;
     for (int i = 0; i < 32; ++i) {
       if (!contains(A, i)) continue;

@@ -8,27 +8,51 @@
 
 namespace conga {
 
+/// The blade sets of the named types, as enumerators so that compiler messages show their names.
+enum class Mask : std::uint32_t {
+  none = 0,
+  scalar = bits_of(bit(blade::scalar)),
+  vector = bits_of(bit(blade::e1) | bit(blade::e2) | bit(blade::e3)),  ///< Euclidean vector
+  point = bits_of(grade_mask(1)),
+  dual_plane = vector | bits_of(bit(blade::einf)),
+  point_pair = bits_of(grade_mask(2)),
+  flat_point =
+      bits_of(bit(blade::e1inf) | bit(blade::e2inf) | bit(blade::e3inf) | bit(blade::e0inf)),
+  circle = bits_of(grade_mask(3)),
+  line = bits_of(bit(blade::e23inf) | bit(blade::e31inf) | bit(blade::e12inf) | bit(blade::e01inf) |
+                 bit(blade::e02inf) | bit(blade::e03inf)),
+  sphere = bits_of(grade_mask(4)),
+  plane = bits_of(bit(blade::e123inf) | bit(blade::e023inf) | bit(blade::e031inf) |
+                  bit(blade::e012inf)),
+  pseudoscalar = bits_of(bit(blade::e1230inf)),
+  rotation_bivector = bits_of(bit(blade::e23) | bit(blade::e31) | bit(blade::e12)),
+  translation_bivector = bits_of(bit(blade::e1inf) | bit(blade::e2inf) | bit(blade::e3inf)),
+  motor_bivector = rotation_bivector | translation_bivector,
+  rotor = scalar | rotation_bivector,
+  translator = scalar | translation_bivector,
+  motor = rotor | translation_bivector | bits_of(bit(blade::e123inf)),
+  all = 0xffffffffu,
+};
+
 namespace masks {
-using namespace blade;
-inline constexpr Mask scalar = bit(blade::scalar);
-inline constexpr Mask vector = bit(e1) | bit(e2) | bit(e3);  ///< Euclidean vector
-inline constexpr Mask point = grade_mask(1);
-inline constexpr Mask dual_plane = vector | bit(einf);
-inline constexpr Mask point_pair = grade_mask(2);
-inline constexpr Mask flat_point = bit(e1inf) | bit(e2inf) | bit(e3inf) | bit(e0inf);
-inline constexpr Mask circle = grade_mask(3);
-inline constexpr Mask line =
-    bit(e23inf) | bit(e31inf) | bit(e12inf) | bit(e01inf) | bit(e02inf) | bit(e03inf);
-inline constexpr Mask sphere = grade_mask(4);
-inline constexpr Mask plane = bit(e123inf) | bit(e023inf) | bit(e031inf) | bit(e012inf);
-inline constexpr Mask pseudoscalar = bit(e1230inf);
-inline constexpr Mask rotation_bivector = bit(e23) | bit(e31) | bit(e12);
-inline constexpr Mask translation_bivector = bit(e1inf) | bit(e2inf) | bit(e3inf);
-inline constexpr Mask motor_bivector = rotation_bivector | translation_bivector;
-inline constexpr Mask rotor = scalar | rotation_bivector;
-inline constexpr Mask translator = scalar | translation_bivector;
-inline constexpr Mask motor = rotor | translation_bivector | bit(e123inf);
-inline constexpr Mask all = ~Mask{0};
+inline constexpr Mask scalar = Mask::scalar;
+inline constexpr Mask vector = Mask::vector;
+inline constexpr Mask point = Mask::point;
+inline constexpr Mask dual_plane = Mask::dual_plane;
+inline constexpr Mask point_pair = Mask::point_pair;
+inline constexpr Mask flat_point = Mask::flat_point;
+inline constexpr Mask circle = Mask::circle;
+inline constexpr Mask line = Mask::line;
+inline constexpr Mask sphere = Mask::sphere;
+inline constexpr Mask plane = Mask::plane;
+inline constexpr Mask pseudoscalar = Mask::pseudoscalar;
+inline constexpr Mask rotation_bivector = Mask::rotation_bivector;
+inline constexpr Mask translation_bivector = Mask::translation_bivector;
+inline constexpr Mask motor_bivector = Mask::motor_bivector;
+inline constexpr Mask rotor = Mask::rotor;
+inline constexpr Mask translator = Mask::translator;
+inline constexpr Mask motor = Mask::motor;
+inline constexpr Mask all = Mask::all;
 }  // namespace masks
 
 template <class T>

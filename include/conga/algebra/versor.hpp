@@ -12,16 +12,16 @@ namespace conga {
 
 namespace detail {
 constexpr Mask grades_of(Mask m) {
-  Mask out = 0;
+  Mask out{};
   for (int g = 0; g <= 5; ++g)
-    if (m & grade_mask(g)) out |= grade_mask(g);
+    if (!empty(m & grade_mask(g))) out |= grade_mask(g);
   return out;
 }
 constexpr Mask sandwich_mask(Mask versor, Mask x) {
   Mask structural =
       product_mask(ProductKind::geometric, product_mask(ProductKind::geometric, versor, x), versor);
   structural &= grades_of(x);
-  if ((x & ~infinity_mask()) == 0) structural &= infinity_mask();
+  if (empty(x & ~infinity_mask())) structural &= infinity_mask();
   return structural;
 }
 }  // namespace detail
@@ -47,7 +47,7 @@ template <expression V, expression X>
 /// once that solve is robust (SQP, issue 16).
 template <expression V, expression X>
 [[nodiscard]] constexpr auto apply_fused(const V& versor, const X& x) {
-  static_assert((V::mask & ~masks::motor) == 0, "apply_fused takes a rotor, translator or motor");
+  static_assert(empty(V::mask & ~masks::motor), "apply_fused takes a rotor, translator or motor");
   static_assert(mask_size(X::mask) <= 10, "apply_fused takes operands of at most 10 blades");
   using T = typename V::scalar_type;
   constexpr Mask out = detail::sandwich_mask(V::mask, X::mask);
@@ -66,7 +66,7 @@ template <expression V, expression X>
 /// operator() equals apply_fused(V, X) bit for bit (same operations in the same order).
 template <class T, Mask MV, Mask MX>
 class SandwichMap {
-  static_assert((MV & ~masks::motor) == 0, "SandwichMap takes a rotor, translator or motor");
+  static_assert(empty(MV & ~masks::motor), "SandwichMap takes a rotor, translator or motor");
   static_assert(mask_size(MX) <= 10, "SandwichMap takes operands of at most 10 blades");
 
  public:

@@ -62,7 +62,7 @@ template <class X>
 inline constexpr bool is_homogeneous_v = [] {
   int grades = 0;
   for (int g = 0; g <= 5; ++g)
-    if (X::mask & grade_mask(g)) ++grades;
+    if (!empty(X::mask & grade_mask(g))) ++grades;
   return grades == 1;
 }();
 
