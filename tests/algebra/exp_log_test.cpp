@@ -882,5 +882,47 @@ TEST(ExpLog, LargeAngleFormulasAgreeWithTheOrdinaryOnes) {
   }
 }
 
+// Conventions §3: the Eigen block overloads write the conga::Jacobian's values, bit for bit,
+// into a block of a larger matrix, leave the rest alone, and refuse a block of the wrong size.
+TEST(ExpLog, JacobiansWrittenIntoEigenBlocksEqualTheCoreJacobians) {
+  std::mt19937 rng(77);
+  std::normal_distribution<double> g;
+  for (int trial = 0; trial < 20; ++trial) {
+    const MotorBivector<double> B{{g(rng), g(rng), g(rng), g(rng), g(rng), g(rng)}};
+    Jacobian<double, 8, 6> J_exp;
+    Jacobian<double, 6, 8> J_log;
+    Jacobian<double, 8, 8> J_pow;
+    const Motor<double> M = exp(B, &J_exp);
+    const MotorBivector<double> L = log(M, &J_log);
+    const Motor<double> P = motor_power(M, 0.5, &J_pow);
+    Eigen::Matrix<double, 20, 20> big = Eigen::Matrix<double, 20, 20>::Constant(-1.0);
+    const Motor<double> M_block = exp(B, big.block<8, 6>(2, 3));
+    const MotorBivector<double> L_block = log(M, big.block<6, 8>(12, 1));
+    Eigen::MatrixXd dyn = Eigen::MatrixXd::Zero(9, 9);
+    const Motor<double> P_block = motor_power(M, 0.5, dyn.bottomRightCorner(8, 8));
+    EXPECT_EQ(as_eigen(M_block), as_eigen(M));
+    EXPECT_EQ(as_eigen(L_block), as_eigen(L));
+    EXPECT_EQ(as_eigen(P_block), as_eigen(P));
+    EXPECT_EQ((Eigen::Matrix<double, 8, 6>(big.block<8, 6>(2, 3))), to_eigen(J_exp));
+    EXPECT_EQ((Eigen::Matrix<double, 6, 8>(big.block<6, 8>(12, 1))), to_eigen(J_log));
+    EXPECT_EQ((Eigen::Matrix<double, 8, 8>(dyn.bottomRightCorner(8, 8))), to_eigen(J_pow));
+    EXPECT_EQ(big(0, 0), -1.0);
+    EXPECT_EQ(big(10, 3), -1.0);
+    Jacobian<double, 8, 6> J_expd;
+    Jacobian<double, 6, 8> J_logd;
+    const Motor<double> Md = exp_decoupled(B, &J_expd);
+    Eigen::Matrix<double, 8, 6> E;
+    Eigen::Matrix<double, 6, 8> F;
+    EXPECT_EQ(as_eigen(exp_decoupled(B, E)), as_eigen(Md));
+    EXPECT_EQ(as_eigen(log_decoupled(Md, F)), as_eigen(log_decoupled(Md, &J_logd)));
+    EXPECT_EQ(E, to_eigen(J_expd));
+    EXPECT_EQ(F, to_eigen(J_logd));
+  }
+  const MotorBivector<double> B{{0.1, 0.2, 0.3, 0.4, 0.5, 0.6}};
+  Eigen::MatrixXd wrong = Eigen::MatrixXd::Constant(8, 5, 2.0);
+  EXPECT_THROW((void)exp(B, wrong), std::invalid_argument);
+  EXPECT_TRUE((wrong.array() == 2.0).all());
+}
+
 }  // namespace
 }  // namespace conga

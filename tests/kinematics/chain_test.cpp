@@ -209,6 +209,54 @@ TEST(Chain, EvaluateEqualsTheSeparateCalls) {
             as_eigen(chain.end_effector(Eigen::Matrix<double, 7, 1>::Zero())));
 }
 
+// Conventions §3: a chain writes its Jacobian straight into a block of a stacked Jacobian
+// (Eigen::Ref), with the same bits as the standalone call and the other columns untouched.
+TEST(Chain, JacobiansWrittenIntoBlocksEqualTheStandaloneCalls) {
+  const Chain<double, 7> fixed(random_seven_revolute(8));
+  const Chain<double> dynamic = fixed.cast<double, Eigen::Dynamic>();
+  std::mt19937 rng(9);
+  for (int trial = 0; trial < 10; ++trial) {
+    const Eigen::Matrix<double, 7, 1> q = random_configuration(fixed, rng);
+    Chain<double, 7>::MotorJacobian J_m;
+    Chain<double, 7>::GeometricJacobian J_t;
+    const Motor<double> M = fixed.end_effector(q, &J_m);
+    // Two arms side by side: arm 1 in the left columns, a sentinel elsewhere.
+    Eigen::Matrix<double, 8, 14> stacked = Eigen::Matrix<double, 8, 14>::Constant(-7.0);
+    const Motor<double> M_block = fixed.end_effector(q, stacked.rightCols<7>());
+    EXPECT_EQ(as_eigen(M_block), as_eigen(M));
+    EXPECT_EQ((Eigen::Matrix<double, 8, 7>(stacked.rightCols<7>())), J_m);
+    EXPECT_TRUE((stacked.leftCols<7>().array() == -7.0).all());
+    // A run-time sized block and a dynamic chain give the same numbers.
+    Eigen::MatrixXd big = Eigen::MatrixXd::Zero(10, 9);
+    (void)dynamic.end_effector(Eigen::VectorXd(q), big.block(1, 2, 8, 7));
+    EXPECT_EQ(Eigen::MatrixXd(big.block(1, 2, 8, 7)), Eigen::MatrixXd(J_m));
+    for (JacobianFrame frame : {JacobianFrame::world_aligned, JacobianFrame::body}) {
+      (void)fixed.end_effector(q, &J_t, frame);
+      Eigen::Matrix<double, 12, 7> rows = Eigen::Matrix<double, 12, 7>::Zero();
+      (void)fixed.end_effector(q, rows.bottomRows<6>(), frame);
+      EXPECT_EQ((Eigen::Matrix<double, 6, 7>(rows.bottomRows<6>())), J_t);
+      EXPECT_TRUE(rows.topRows<6>().isZero(0.0));
+      // Any named frame, into a block.
+      Chain<double, 7>::GeometricJacobian J_f;
+      const std::string link = fixed.link_names()[3];
+      const Motor<double> Mf = fixed.frame_motor(q, link, &J_f, frame);
+      Eigen::Matrix<double, 6, 9> wide = Eigen::Matrix<double, 6, 9>::Zero();
+      const Motor<double> Mf_block = fixed.frame_motor(q, link, wide.middleCols<7>(1), frame);
+      EXPECT_EQ(as_eigen(Mf_block), as_eigen(Mf));
+      EXPECT_EQ((Eigen::Matrix<double, 6, 7>(wide.middleCols<7>(1))), J_f);
+    }
+  }
+  // A block of the wrong run-time size is refused before anything is written.
+  Eigen::MatrixXd wrong = Eigen::MatrixXd::Constant(8, 6, 3.0);
+  EXPECT_THROW((void)dynamic.end_effector(Eigen::VectorXd::Zero(7), wrong.leftCols(6)),
+               std::invalid_argument);
+  EXPECT_TRUE((wrong.array() == 3.0).all());
+  Eigen::MatrixXd six = Eigen::MatrixXd::Zero(5, 7);
+  EXPECT_THROW(
+      (void)dynamic.end_effector(Eigen::VectorXd::Zero(7), six.topRows(5), JacobianFrame::body),
+      std::invalid_argument);
+}
+
 TEST(Chain, FixedAndDynamicSizesAgree) {
   const Chain<double, 7> fixed(random_seven_revolute(6));
   const Chain<double> dynamic = fixed.cast<double, Eigen::Dynamic>();

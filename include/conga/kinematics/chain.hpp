@@ -113,6 +113,9 @@ class Chain {
   using Configuration = Eigen::Matrix<T, N, 1>;
   using MotorJacobian = Eigen::Matrix<T, 8, N>;
   using GeometricJacobian = Eigen::Matrix<T, 6, N>;
+  /// What the block overloads write through: an 8×N (6×N) view with any outer stride.
+  using MotorJacobianRef = Eigen::Ref<MotorJacobian>;
+  using GeometricJacobianRef = Eigen::Ref<GeometricJacobian>;
   using Workspace = Kinematics<T, N>;
   using Joints = PerJoint<Joint<T>, N>;
   using Motors = PerJoint<Motor<T>, N>;
@@ -182,6 +185,18 @@ class Chain {
   [[nodiscard]] Motor<T> end_effector(const Eigen::MatrixBase<Derived>& q,
                                       GeometricJacobian* J_twist_q,
                                       JacobianFrame frame) const;
+  /// The same two, writing the Jacobian straight into J_m_q / J_twist_q: an Eigen matrix or a
+  /// block of a larger one with unit inner stride, e.g. `J.leftCols<7>()` of the 8×14 Jacobian
+  /// of two arms (no copy; conventions §3). It must be 8×dof() (6×dof()): compile-time sizes
+  /// that differ do not compile, run-time sizes that differ throw std::invalid_argument before
+  /// anything is written. Bit for bit the pointer forms.
+  template <class Derived, class DerivedJ>
+  [[nodiscard]] Motor<T> end_effector(const Eigen::MatrixBase<Derived>& q,
+                                      const Eigen::MatrixBase<DerivedJ>& J_m_q) const;
+  template <class Derived, class DerivedJ>
+  [[nodiscard]] Motor<T> end_effector(const Eigen::MatrixBase<Derived>& q,
+                                      const Eigen::MatrixBase<DerivedJ>& J_twist_q,
+                                      JacobianFrame frame) const;
   /// ∂M/∂q alone.
   template <class Derived>
   [[nodiscard]] MotorJacobian motor_jacobian(const Eigen::MatrixBase<Derived>& q) const;
@@ -207,6 +222,13 @@ class Chain {
       const Eigen::MatrixBase<Derived>& q,
       std::string_view frame,
       GeometricJacobian* J_twist_q,
+      JacobianFrame jacobian_frame = JacobianFrame::world_aligned) const;
+  /// The same, writing the geometric Jacobian into a matrix or a block of one (see end_effector).
+  template <class Derived, class DerivedJ>
+  [[nodiscard]] Motor<T> frame_motor(
+      const Eigen::MatrixBase<Derived>& q,
+      std::string_view frame,
+      const Eigen::MatrixBase<DerivedJ>& J_twist_q,
       JacobianFrame jacobian_frame = JacobianFrame::world_aligned) const;
   /// World motor of frames()[index] from already computed link motors (see evaluate()).
   [[nodiscard]] Motor<T> frame_motor(const Motors& link_motors, int index) const;
@@ -247,6 +269,21 @@ class Chain {
 
   template <class Derived>
   void check_size(const Eigen::MatrixBase<Derived>& q) const;
+  /// Checks a Jacobian block's size (Rows × dof()) and returns a view of it to write through.
+  template <int Rows, class DerivedJ>
+  Eigen::Ref<Eigen::Matrix<T, Rows, N>> jacobian_block(const Eigen::MatrixBase<DerivedJ>& J) const;
+  /// The bodies of the Jacobian calls, for a plain matrix (sized) or a Ref (checked) alike.
+  template <class Derived, class Out>
+  Motor<T> end_effector_motor_jacobian(const Eigen::MatrixBase<Derived>& q, Out& J_m_q) const;
+  template <class Derived, class Out>
+  Motor<T> end_effector_geometric_jacobian(const Eigen::MatrixBase<Derived>& q,
+                                           Out& J_twist_q,
+                                           JacobianFrame frame) const;
+  template <class Derived, class Out>
+  Motor<T> frame_geometric_jacobian(const Eigen::MatrixBase<Derived>& q,
+                                    std::string_view frame,
+                                    Out& J_twist_q,
+                                    JacobianFrame jacobian_frame) const;
   void rebuild_stages();
   void validate_motor(const Motor<T>& M, const std::string& what) const;
   [[noreturn]] void fail(const std::string& message) const;

@@ -433,16 +433,65 @@ void Chain<T, N>::geometric_jacobian_from_screws(const Screws& screws,
 }
 
 template <class T, int N>
+template <int Rows, class DerivedJ>
+Eigen::Ref<Eigen::Matrix<T, Rows, N>> Chain<T, N>::jacobian_block(
+    const Eigen::MatrixBase<DerivedJ>& J) const {
+  static_assert(std::is_same_v<typename DerivedJ::Scalar, T>,
+                "the Jacobian must have the chain's scalar type");
+  static_assert(
+      DerivedJ::RowsAtCompileTime == Eigen::Dynamic || DerivedJ::RowsAtCompileTime == Rows,
+      "the Jacobian block has the wrong number of rows (8 for dM/dq, 6 for a twist)");
+  static_assert(N == Eigen::Dynamic || DerivedJ::ColsAtCompileTime == Eigen::Dynamic ||
+                    DerivedJ::ColsAtCompileTime == N,
+                "the Jacobian block has the wrong number of columns for this chain");
+  // Sizes first: an Eigen::Ref of fixed size made from a shorter run-time block would be
+  // written past the block's end.
+  if (J.rows() != Rows || J.cols() != dof())
+    fail("the Jacobian block is " + std::to_string(J.rows()) + "x" + std::to_string(J.cols()) +
+         ", the chain needs " + std::to_string(Rows) + "x" + std::to_string(dof()));
+  // Eigen's idiom for an expression given as an output (its "writing functions" guide).
+  return Eigen::Ref<Eigen::Matrix<T, Rows, N>>(
+      const_cast<Eigen::MatrixBase<DerivedJ>&>(J).derived());
+}
+
+template <class T, int N>
+template <class Derived, class Out>
+Motor<T> Chain<T, N>::end_effector_motor_jacobian(const Eigen::MatrixBase<Derived>& q,
+                                                  Out& J_m_q) const {
+  Eigen::Matrix<T, 6, N> screws(6, dof());
+  const Motor<T> M = forward(q, nullptr, screws.data());
+  motor_jacobian_from_screws(screws, M, J_m_q);
+  return M;
+}
+
+template <class T, int N>
+template <class Derived, class Out>
+Motor<T> Chain<T, N>::end_effector_geometric_jacobian(const Eigen::MatrixBase<Derived>& q,
+                                                      Out& J_twist_q,
+                                                      JacobianFrame frame) const {
+  Eigen::Matrix<T, 6, N> screws(6, dof());
+  const Motor<T> M = forward(q, nullptr, screws.data());
+  geometric_jacobian_from_screws(screws, M, frame, J_twist_q);
+  return M;
+}
+
+template <class T, int N>
 template <class Derived>
 Motor<T> Chain<T, N>::end_effector(const Eigen::MatrixBase<Derived>& q,
                                    MotorJacobian* J_m_q) const {
   check_size(q);
   if (J_m_q == nullptr) return forward(q, nullptr, nullptr);
-  Eigen::Matrix<T, 6, N> screws(6, dof());
-  const Motor<T> M = forward(q, nullptr, screws.data());
   J_m_q->resize(8, dof());
-  motor_jacobian_from_screws(screws, M, *J_m_q);
-  return M;
+  return end_effector_motor_jacobian(q, *J_m_q);
+}
+
+template <class T, int N>
+template <class Derived, class DerivedJ>
+Motor<T> Chain<T, N>::end_effector(const Eigen::MatrixBase<Derived>& q,
+                                   const Eigen::MatrixBase<DerivedJ>& J_m_q) const {
+  check_size(q);
+  MotorJacobianRef J = jacobian_block<8>(J_m_q);
+  return end_effector_motor_jacobian(q, J);
 }
 
 template <class T, int N>
@@ -452,11 +501,18 @@ Motor<T> Chain<T, N>::end_effector(const Eigen::MatrixBase<Derived>& q,
                                    JacobianFrame frame) const {
   check_size(q);
   if (J_twist_q == nullptr) return forward(q, nullptr, nullptr);
-  Eigen::Matrix<T, 6, N> screws(6, dof());
-  const Motor<T> M = forward(q, nullptr, screws.data());
   J_twist_q->resize(6, dof());
-  geometric_jacobian_from_screws(screws, M, frame, *J_twist_q);
-  return M;
+  return end_effector_geometric_jacobian(q, *J_twist_q, frame);
+}
+
+template <class T, int N>
+template <class Derived, class DerivedJ>
+Motor<T> Chain<T, N>::end_effector(const Eigen::MatrixBase<Derived>& q,
+                                   const Eigen::MatrixBase<DerivedJ>& J_twist_q,
+                                   JacobianFrame frame) const {
+  check_size(q);
+  GeometricJacobianRef J = jacobian_block<6>(J_twist_q);
+  return end_effector_geometric_jacobian(q, J, frame);
 }
 
 template <class T, int N>
@@ -513,13 +569,11 @@ Motor<T> Chain<T, N>::frame_motor(const Eigen::MatrixBase<Derived>& q,
 }
 
 template <class T, int N>
-template <class Derived>
-Motor<T> Chain<T, N>::frame_motor(const Eigen::MatrixBase<Derived>& q,
-                                  std::string_view frame,
-                                  GeometricJacobian* J_twist_q,
-                                  JacobianFrame jacobian_frame) const {
-  if (J_twist_q == nullptr) return frame_motor(q, frame);
-  check_size(q);
+template <class Derived, class Out>
+Motor<T> Chain<T, N>::frame_geometric_jacobian(const Eigen::MatrixBase<Derived>& q,
+                                               std::string_view frame,
+                                               Out& J_twist_q,
+                                               JacobianFrame jacobian_frame) const {
   // The frame's carrier: −1 the base link, i moving link i (the tool rides on the last link).
   int body = -2, index = -1;
   if (frame == base_link_) body = -1;
@@ -541,10 +595,32 @@ Motor<T> Chain<T, N>::frame_motor(const Eigen::MatrixBase<Derived>& q,
                                            : links[static_cast<std::size_t>(body)];
   // Joint j's world screw S_j depends on q_0 … q_j only (eq. 5), so the frame's Jacobian is the
   // screws of the joints up to its carrier, taken at the frame's origin.
-  J_twist_q->resize(6, dof());
-  geometric_jacobian_from_screws(screws, M, jacobian_frame, *J_twist_q);
-  J_twist_q->rightCols(dof() - 1 - body).setZero();
+  geometric_jacobian_from_screws(screws, M, jacobian_frame, J_twist_q);
+  J_twist_q.rightCols(dof() - 1 - body).setZero();
   return M;
+}
+
+template <class T, int N>
+template <class Derived>
+Motor<T> Chain<T, N>::frame_motor(const Eigen::MatrixBase<Derived>& q,
+                                  std::string_view frame,
+                                  GeometricJacobian* J_twist_q,
+                                  JacobianFrame jacobian_frame) const {
+  if (J_twist_q == nullptr) return frame_motor(q, frame);
+  check_size(q);
+  J_twist_q->resize(6, dof());
+  return frame_geometric_jacobian(q, frame, *J_twist_q, jacobian_frame);
+}
+
+template <class T, int N>
+template <class Derived, class DerivedJ>
+Motor<T> Chain<T, N>::frame_motor(const Eigen::MatrixBase<Derived>& q,
+                                  std::string_view frame,
+                                  const Eigen::MatrixBase<DerivedJ>& J_twist_q,
+                                  JacobianFrame jacobian_frame) const {
+  check_size(q);
+  GeometricJacobianRef J = jacobian_block<6>(J_twist_q);
+  return frame_geometric_jacobian(q, frame, J, jacobian_frame);
 }
 
 template <class T, int N>
