@@ -191,13 +191,13 @@ void bind_algebra(nb::module_& m) {
           nb::arg("x"), "The point x [m] moved by M (sandwich M X M~), as a 3-vector.")
       .def("translation", [](const Motor<double>& M) { return to_vector(translation(M)); })
       .def("rotation_matrix",
-           [](const Motor<double>& M) { return kinematics_detail::rotation_of(M); })
+           [](const Motor<double>& M) { return detail::rotation_of(M); })
       .def(
           "matrix",
           [](const Motor<double>& M) {
             Eigen::Matrix4d H = Eigen::Matrix4d::Identity();
-            H.topLeftCorner<3, 3>() = kinematics_detail::rotation_of(M);
-            H.topRightCorner<3, 1>() = kinematics_detail::translation_of(M);
+            H.topLeftCorner<3, 3>() = detail::rotation_of(M);
+            H.topRightCorner<3, 1>() = detail::translation_of(M);
             return H;
           },
           "The 4x4 homogeneous transform.")

@@ -38,9 +38,3 @@ Motor<T> motor_from(const Rotor<T>& R) {
 }
 
 }  // namespace conga::detail
-
-namespace conga {
-/// The kinematics' former detail namespace, for out-of-tree code written against it (the
-/// Python bindings): library code uses conga::detail. To be removed in the next release.
-namespace kinematics_detail = detail;
-}  // namespace conga
