@@ -87,6 +87,31 @@ TEST(Model, SettersValidate) {
   EXPECT_EQ(model.body(6).inertia.mass, 0.0);
 }
 
+// Run-time sized arguments are size-checked before they are converted to the model's fixed-size
+// pose: a 2-entry vector used to be read past its end in a Release build.
+TEST(Model, SettersRefuseWronglySizedRunTimeArgumentsAndAcceptRightOnes) {
+  auto model = conga::test::panda_dynamics_model<double>();
+  const Eigen::MatrixXd R = Eigen::Matrix3d::Identity();
+  const Eigen::VectorXd short_vector = Eigen::VectorXd::Ones(2);
+  const Eigen::MatrixXd wide = Eigen::MatrixXd::Identity(3, 4);
+  EXPECT_EQ(message_of([&] { model.set_base(R, short_vector); }),
+            "dynamics::Model::set_base: translation is 2x1, expected 3x1");
+  EXPECT_EQ(message_of([&] { model.set_tool(wide, Eigen::Vector3d::Zero()); }),
+            "dynamics::Model::set_tool: rotation is 3x4, expected 3x3");
+  EXPECT_EQ(message_of([&] { model.set_gravity(short_vector); }),
+            "dynamics::Model::set_gravity is 2x1, expected 3x1");
+  EXPECT_EQ(model.gravity(), Eigen::Vector3d(0, 0, -9.81));  // unchanged by the refused calls
+
+  const Eigen::Matrix3d Rz = Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const Eigen::MatrixXd Rz_dynamic = Rz;
+  const Eigen::VectorXd t_dynamic = Eigen::Vector3d(0.1, -0.2, 0.3);
+  auto fixed_args = model;
+  fixed_args.set_base(Rz, Eigen::Vector3d(0.1, -0.2, 0.3));
+  model.set_base(Rz_dynamic, t_dynamic);
+  EXPECT_EQ(model.base_rotation(), fixed_args.base_rotation());
+  EXPECT_EQ(model.base_translation(), fixed_args.base_translation());
+}
+
 TEST(Model, AxisIsNormalisedAndCachesFollowRodrigues) {
   auto bodies = conga::test::panda_dynamics_model<double>().bodies();
   bodies[3].axis = Eigen::Vector3d(0, 0, 5);

@@ -13,6 +13,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <utility>
 
 #include "conga/dynamics/spatial_inertia.hpp"
@@ -91,29 +92,42 @@ class Model {
   /// world_T_base. Only the rotation enters fixed-base dynamics (it turns world gravity into
   /// base axes); the translation enters the potential energy and world-aligned wrenches' lever
   /// arms are taken at the tool, so it does not matter there.
-  void set_base(const Matrix3<T>& rotation, const Vector3<T>& translation) {
-    check_rotation(rotation, "dynamics::Model::set_base: rotation");
-    check_finite(translation, "dynamics::Model::set_base: translation");
-    base_rotation_ = rotation;
-    base_translation_ = translation;
+  /// `rotation` must be 3×3 and `translation` 3×1: fixed sizes that differ do not compile,
+  /// run-time sizes that differ throw std::invalid_argument before anything is read (as every
+  /// setter of a pose or vector here).
+  template <class DerivedR, class DerivedP>
+  void set_base(const Eigen::MatrixBase<DerivedR>& rotation,
+                const Eigen::MatrixBase<DerivedP>& translation) {
+    const Matrix3<T> R = checked<3, 3>(rotation, "dynamics::Model::set_base: rotation");
+    const Vector3<T> p = checked<3, 1>(translation, "dynamics::Model::set_base: translation");
+    check_rotation(R, "dynamics::Model::set_base: rotation");
+    check_finite(p, "dynamics::Model::set_base: translation");
+    base_rotation_ = R;
+    base_translation_ = p;
   }
   const Matrix3<T>& base_rotation() const { return base_rotation_; }
   const Vector3<T>& base_translation() const { return base_translation_; }
 
   /// Tool (end-effector) frame on the last body: last_T_tool. External wrenches act here.
-  void set_tool(const Matrix3<T>& rotation, const Vector3<T>& translation) {
-    check_rotation(rotation, "dynamics::Model::set_tool: rotation");
-    check_finite(translation, "dynamics::Model::set_tool: translation");
-    tool_rotation_ = rotation;
-    tool_translation_ = translation;
+  template <class DerivedR, class DerivedP>
+  void set_tool(const Eigen::MatrixBase<DerivedR>& rotation,
+                const Eigen::MatrixBase<DerivedP>& translation) {
+    const Matrix3<T> R = checked<3, 3>(rotation, "dynamics::Model::set_tool: rotation");
+    const Vector3<T> p = checked<3, 1>(translation, "dynamics::Model::set_tool: translation");
+    check_rotation(R, "dynamics::Model::set_tool: rotation");
+    check_finite(p, "dynamics::Model::set_tool: translation");
+    tool_rotation_ = R;
+    tool_translation_ = p;
   }
   const Matrix3<T>& tool_rotation() const { return tool_rotation_; }
   const Vector3<T>& tool_translation() const { return tool_translation_; }
 
   /// Gravitational acceleration in WORLD axes [m/s²]; default (0, 0, −9.81).
-  void set_gravity(const Vector3<T>& gravity_world) {
-    check_finite(gravity_world, "dynamics::Model::set_gravity");
-    gravity_world_ = gravity_world;
+  template <class Derived>
+  void set_gravity(const Eigen::MatrixBase<Derived>& gravity_world) {
+    const Vector3<T> g = checked<3, 1>(gravity_world, "dynamics::Model::set_gravity");
+    check_finite(g, "dynamics::Model::set_gravity");
+    gravity_world_ = g;
   }
   const Vector3<T>& gravity() const { return gravity_world_; }
   /// Gravity in base axes: base_Rᵀ_world · g. This is the only place the base pose enters the
@@ -142,6 +156,27 @@ class Model {
     if (i < 0 || i >= dof())
       throw std::out_of_range(std::string("dynamics::Model::") + what + ": body index " +
                               std::to_string(i) + " out of range");
+  }
+
+  // The size check comes before the conversion to a fixed-size matrix: converting a shorter
+  // run-time vector would read past its end in a Release build (conventions §4).
+  template <int kRows, int kCols, class Derived>
+  static Eigen::Matrix<T, kRows, kCols> checked(const Eigen::MatrixBase<Derived>& x,
+                                                const char* what) {
+    static_assert(
+        std::is_same_v<typename Derived::Scalar, T>,
+        "dynamics::Model: the argument's scalar type differs from the model's (cast one)");
+    static_assert(
+        Derived::RowsAtCompileTime == Eigen::Dynamic || Derived::RowsAtCompileTime == kRows,
+        "dynamics::Model: a rotation is 3x3, a translation or gravity 3x1");
+    static_assert(
+        Derived::ColsAtCompileTime == Eigen::Dynamic || Derived::ColsAtCompileTime == kCols,
+        "dynamics::Model: a rotation is 3x3, a translation or gravity 3x1");
+    if (x.rows() != kRows || x.cols() != kCols)
+      throw std::invalid_argument(std::string(what) + " is " + std::to_string(x.rows()) + "x" +
+                                  std::to_string(x.cols()) + ", expected " + std::to_string(kRows) +
+                                  "x" + std::to_string(kCols));
+    return x;
   }
 
   template <class Derived>
