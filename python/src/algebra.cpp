@@ -190,8 +190,7 @@ void bind_algebra(nb::module_& m) {
           },
           nb::arg("x"), "The point x [m] moved by M (sandwich M X M~), as a 3-vector.")
       .def("translation", [](const Motor<double>& M) { return to_vector(translation(M)); })
-      .def("rotation_matrix",
-           [](const Motor<double>& M) { return detail::rotation_of(M); })
+      .def("rotation_matrix", [](const Motor<double>& M) { return detail::rotation_of(M); })
       .def(
           "matrix",
           [](const Motor<double>& M) {
