@@ -98,12 +98,8 @@ class Model {
   template <class DerivedR, class DerivedP>
   void set_base(const Eigen::MatrixBase<DerivedR>& rotation,
                 const Eigen::MatrixBase<DerivedP>& translation) {
-    const Matrix3<T> R = checked<3, 3>(rotation, "dynamics::Model::set_base: rotation");
-    const Vector3<T> p = checked<3, 1>(translation, "dynamics::Model::set_base: translation");
-    check_rotation(R, "dynamics::Model::set_base: rotation");
-    check_finite(p, "dynamics::Model::set_base: translation");
-    base_rotation_ = R;
-    base_translation_ = p;
+    assign_pose(rotation, translation, "dynamics::Model::set_base", base_rotation_,
+                base_translation_);
   }
   const Matrix3<T>& base_rotation() const { return base_rotation_; }
   const Vector3<T>& base_translation() const { return base_translation_; }
@@ -112,12 +108,8 @@ class Model {
   template <class DerivedR, class DerivedP>
   void set_tool(const Eigen::MatrixBase<DerivedR>& rotation,
                 const Eigen::MatrixBase<DerivedP>& translation) {
-    const Matrix3<T> R = checked<3, 3>(rotation, "dynamics::Model::set_tool: rotation");
-    const Vector3<T> p = checked<3, 1>(translation, "dynamics::Model::set_tool: translation");
-    check_rotation(R, "dynamics::Model::set_tool: rotation");
-    check_finite(p, "dynamics::Model::set_tool: translation");
-    tool_rotation_ = R;
-    tool_translation_ = p;
+    assign_pose(rotation, translation, "dynamics::Model::set_tool", tool_rotation_,
+                tool_translation_);
   }
   const Matrix3<T>& tool_rotation() const { return tool_rotation_; }
   const Vector3<T>& tool_translation() const { return tool_translation_; }
@@ -162,7 +154,7 @@ class Model {
   // run-time vector would read past its end in a Release build (conventions §4).
   template <int kRows, int kCols, class Derived>
   static Eigen::Matrix<T, kRows, kCols> checked(const Eigen::MatrixBase<Derived>& x,
-                                                const char* what) {
+                                                const std::string& what) {
     static_assert(
         std::is_same_v<typename Derived::Scalar, T>,
         "dynamics::Model: the argument's scalar type differs from the model's (cast one)");
@@ -173,10 +165,25 @@ class Model {
         Derived::ColsAtCompileTime == Eigen::Dynamic || Derived::ColsAtCompileTime == kCols,
         "dynamics::Model: a rotation is 3x3, a translation or gravity 3x1");
     if (x.rows() != kRows || x.cols() != kCols)
-      throw std::invalid_argument(std::string(what) + " is " + std::to_string(x.rows()) + "x" +
+      throw std::invalid_argument(what + " is " + std::to_string(x.rows()) + "x" +
                                   std::to_string(x.cols()) + ", expected " + std::to_string(kRows) +
                                   "x" + std::to_string(kCols));
     return x;
+  }
+
+  /// Checks a pose (sizes, then a finite rotation matrix and translation) before storing it.
+  template <class DerivedR, class DerivedP>
+  static void assign_pose(const Eigen::MatrixBase<DerivedR>& rotation,
+                          const Eigen::MatrixBase<DerivedP>& translation,
+                          const std::string& what,
+                          Matrix3<T>& rotation_out,
+                          Vector3<T>& translation_out) {
+    const Matrix3<T> R = checked<3, 3>(rotation, what + ": rotation");
+    const Vector3<T> p = checked<3, 1>(translation, what + ": translation");
+    check_rotation(R, what + ": rotation");
+    check_finite(p, what + ": translation");
+    rotation_out = R;
+    translation_out = p;
   }
 
   template <class Derived>
