@@ -116,7 +116,6 @@ inline void report_scene_warnings(const std::vector<Panel>& panels, const char* 
       std::fprintf(stderr, "%s: %s\n", figure, warning.c_str());
 }
 
-/// Renders and writes `panels` as PNG.
 /// Width of a figure of `panels` panels: 640 for one, 480 per panel for more (height 480).
 [[nodiscard]] inline int figure_width_for(std::size_t panels) {
   return panels <= 1 ? figure_width : 480 * static_cast<int>(panels);
@@ -132,9 +131,6 @@ inline void write_figure(render::Renderer& renderer,
                     path);
 }
 
-/// For the example programs: `make_panels()` builds the figure's panels; they are rendered with
-/// a fresh off-screen renderer into `path`. Returns true when the PNG was written; otherwise
-/// prints why (no GL context, unwritable path) and returns false.
 /// An off-screen renderer with the figures' background. Throws render::ContextError (naming every
 /// back-end tried) when no GL context can be created.
 inline render::Renderer make_figure_renderer(bool log_renderer = false) {
@@ -144,6 +140,9 @@ inline render::Renderer make_figure_renderer(bool log_renderer = false) {
   return render::Renderer(options);
 }
 
+/// For the example programs: `make_panels()` builds the figure's panels; they are rendered with
+/// a fresh off-screen renderer into `path`. Returns true when the PNG was written; otherwise
+/// prints why (no GL context, unwritable path) and returns false.
 template <class MakePanels>
 bool save_figure(const std::string& path, const char* figure, MakePanels&& make_panels) {
   try {
