@@ -70,13 +70,7 @@ void bind_ceres(nb::module_& m) {
               summary = optim::solve_with_ceres(problem, q, s.options, c);
               result = q;
             };
-            if (p.python->callables.empty()) {
-              nb::gil_scoped_release release;
-              p.visit(run);
-            } else {
-              p.visit(run);
-              p.rethrow();
-            }
+            p.python->solve([&] { p.visit(run); });
             s.last_report = ceres_summary.BriefReport();
             return std::make_pair(result, summary);
           },

@@ -343,13 +343,7 @@ void bind_ilqr(nb::module_& m) {
               else
                 s.solve(p.model, x, summary);
             };
-            if (p.python->callables.empty()) {
-              nb::gil_scoped_release release;
-              run();
-            } else {
-              run();
-              p.python->rethrow();
-            }
+            p.python->solve(run);
             return summary;
           },
           nb::arg("model"), nb::arg("x0"), nb::arg("controls") = nb::none(),

@@ -400,13 +400,7 @@ void bind_optim(nb::module_& m) {
               result = q;
               s.multipliers = solver.multipliers();
             };
-            if (p.python->callables.empty()) {
-              nb::gil_scoped_release release;
-              p.visit(run);
-            } else {
-              p.visit(run);
-              p.rethrow();
-            }
+            p.python->solve([&] { p.visit(run); });
             return std::make_pair(result, summary);
           },
           nb::arg("problem"), nb::arg("q0"),

@@ -26,6 +26,19 @@ struct PythonTerms {
       throw e;
     }
   }
+
+  /// Runs a solve: without the GIL when every term is C++ (no callable needs it), else with it,
+  /// re-raising afterwards what a callable raised.
+  template <class F>
+  void solve(F&& run) {
+    if (callables.empty()) {
+      nb::gil_scoped_release release;
+      run();
+    } else {
+      run();
+      rethrow();
+    }
+  }
 };
 
 /// The Python class `Problem`: the C++ problem and its Python terms. A problem of 7 or 14
