@@ -34,7 +34,6 @@ function(conga_add_example_experiments)
       ${dir}/experiments/align_axes_experiment.cpp
       ${dir}/experiments/reach_plane_experiment.cpp)
   conga_example_experiment_setup(conga_example_experiments)
-  if(CONGA_COMPONENT_OPTIONS)  # the experiments' solves, like the components (src/CMakeLists.txt)
-    target_compile_options(conga_example_experiments PRIVATE ${CONGA_COMPONENT_OPTIONS})
-  endif()
+  # The experiments' solves get the components' options too (src/CMakeLists.txt).
+  target_compile_options(conga_example_experiments PRIVATE ${CONGA_COMPONENT_OPTIONS})
 endfunction()
