@@ -1,4 +1,5 @@
-// Tests of conga/kinematics/detail/sincos.hpp: our sin/cos kernel against std::sin/std::cos.
+// Tests of conga/common/detail/sincos.hpp as the kinematics use it: the sin/cos kernel against
+// std::sin/std::cos.
 #include "conga/common/detail/sincos.hpp"
 
 #include <gtest/gtest.h>
