@@ -69,6 +69,45 @@ TEST(AbsoluteMotor, JacobianMatchesFiniteDifferencesAtRandomConfigurations) {
   }
 }
 
+// Issue 15 (conventions §3): J_ma_q (both forms), J_ta_q and translator_part's J_t_q written
+// into any Eigen matrix or block, bit for bit the pointer forms, in both charts.
+TEST(AbsoluteMotor, JacobiansWrittenIntoBlocksEqualThePointerForms) {
+  std::mt19937 rng(52);
+  for (int trial = 0; trial < 10; ++trial) {
+    const Pair p = random_pair(rng);
+    const auto a1 = p.c1.evaluate<7>(p.q1);
+    const auto a2 = p.c2.evaluate<6>(p.q2);
+    cdts::MotorJacobian<double, 13> J_mr;
+    const Motor<double> M_r = cdts::relative_motor(a1, a2, &J_mr);
+    for (const Chart chart : {Chart::decoupled, Chart::screw}) {
+      cdts::MotorJacobian<double, 13> J_ma;
+      const Motor<double> M_a = cdts::absolute_motor(a1, a2, chart, &J_ma);
+      test::expect_block_form_matches(
+          M_a, J_ma, [&](auto&& out) { return cdts::absolute_motor(a1, a2, chart, out); });
+      cdts::MotorJacobian<double, 13> J_ma_from_r;
+      const Motor<double> M_a_from_r = cdts::absolute_motor(M_r, J_mr, a2, chart, &J_ma_from_r);
+      test::expect_block_form_matches(M_a_from_r, J_ma_from_r, [&](auto&& out) {
+        return cdts::absolute_motor(M_r, J_mr, a2, chart, out);
+      });
+      cdts::MultivectorJacobian<double, masks::translator, 13> J_ta;
+      const Translator<double> T_a = cdts::absolute_translator(a1, a2, chart, &J_ta);
+      test::expect_block_form_matches(
+          T_a, J_ta, [&](auto&& out) { return cdts::absolute_translator(a1, a2, chart, out); });
+      cdts::MultivectorJacobian<double, masks::translator, 13> J_t;
+      const Translator<double> T = cdts::translator_part(M_a, J_ma, &J_t);
+      test::expect_block_form_matches(
+          T, J_t, [&](auto&& out) { return cdts::translator_part(M_a, J_ma, out); });
+    }
+    // Run-time joint counts: the views are 8 × Dynamic.
+    const auto d1 = p.c1.evaluate<Eigen::Dynamic>(Eigen::VectorXd(p.q1));
+    const auto d2 = p.c2.evaluate<Eigen::Dynamic>(Eigen::VectorXd(p.q2));
+    cdts::MotorJacobian<double, Eigen::Dynamic> J_d;
+    const Motor<double> M_d = cdts::absolute_motor(d1, d2, Chart::decoupled, &J_d);
+    test::expect_block_form_matches(
+        M_d, J_d, [&](auto&& out) { return cdts::absolute_motor(d1, d2, Chart::decoupled, out); });
+  }
+}
+
 TEST(AbsoluteMotor, JacobianMatchesFiniteDifferencesAtHardRelativeRotations) {
   std::mt19937 rng(22);
   const double angles[] = {0.0, 1e-12,           1e-8,           1e-6, 1e-3, 1.0, 2.3,

@@ -65,6 +65,31 @@ TEST(CooperativePointpair, JacobianMatchesFiniteDifferences) {
   }
 }
 
+// Issue 15 (conventions §3): J_p_q written into any Eigen matrix or block, bit for bit the
+// pointer forms (from the arms and from the points).
+TEST(CooperativePointpair, JacobianWrittenIntoBlocksEqualsThePointerForms) {
+  std::mt19937 rng(35);
+  for (int trial = 0; trial < 20; ++trial) {
+    const RandomChain c1 = RandomChain::make(rng, 7), c2 = RandomChain::make(rng, 6);
+    const auto a1 = c1.evaluate<7>(test::random_configuration<7>(rng, 7));
+    const auto a2 = c2.evaluate<6>(test::random_configuration<6>(rng, 6));
+    cdts::MultivectorJacobian<double, masks::point_pair, 13> J;
+    const PointPair<double> P = cdts::cooperative_pointpair(a1, a2, &J);
+    test::expect_block_form_matches(
+        P, J, [&](auto&& out) { return cdts::cooperative_pointpair(a1, a2, out); });
+    cdts::MultivectorJacobian<double, masks::point, 7> J_x1;
+    cdts::MultivectorJacobian<double, masks::point, 6> J_x2;
+    const Point<double> X1 = cdts::end_effector_point(a1, &J_x1);
+    const Point<double> X2 = cdts::end_effector_point(a2, &J_x2);
+    cdts::MultivectorJacobian<double, masks::point_pair, 13> J_from_points;
+    const PointPair<double> P_from_points =
+        cdts::cooperative_pointpair(X1, J_x1, X2, J_x2, &J_from_points);
+    test::expect_block_form_matches(P_from_points, J_from_points, [&](auto&& out) {
+      return cdts::cooperative_pointpair(X1, J_x1, X2, J_x2, out);
+    });
+  }
+}
+
 TEST(CooperativePointpair, NearlyAndExactlyCoincidentEndEffectors) {
   std::mt19937 rng(33);
   for (const double gap : {1e-3, 1e-6, 1e-9, 0.0}) {

@@ -81,6 +81,30 @@ TEST(CooperativeTaskSpace, TwoChainsGiveTheDualArmPointpair) {
   }
 }
 
+// Issue 15 (conventions §3): ∂W/∂q written into any Eigen matrix or block, bit for bit the
+// pointer form, for two, three and four chains.
+TEST(CooperativeTaskSpace, JacobianWrittenIntoBlocksEqualsThePointerForm) {
+  std::mt19937 rng(134);
+  const cdts::CooperativeTaskSpace<double, 7, 6> two(panda_at(rng, 0, -0.5), six_at(rng, 0, 0.5));
+  const cdts::CooperativeTaskSpace<double, 7, 6, 7> three(
+      panda_at(rng, 0, -0.5), six_at(rng, 0, 0.5), panda_at(rng, 0.8, 0));
+  const cdts::CooperativeTaskSpace<double, 6, 7, 7, 6> four(
+      six_at(rng, 0, -0.5), panda_at(rng, 0, 0.5), panda_at(rng, 0.8, 0), six_at(rng, -0.8, 0));
+  const auto check = [&](const auto& space) {
+    using Space = std::remove_cvref_t<decltype(space)>;
+    for (int trial = 0; trial < 5; ++trial) {
+      const Eigen::VectorXd q = random_q(rng, space);
+      typename Space::PrimitiveJacobian J;
+      const auto W = space.cooperative_primitive(q, &J);
+      test::expect_block_form_matches(
+          W, J, [&](auto&& out) { return space.cooperative_primitive(q, out); });
+    }
+  };
+  check(two);
+  check(three);
+  check(four);
+}
+
 TEST(CooperativeTaskSpace, CircleAndSpherePassThroughEveryEndEffector) {
   std::mt19937 rng(133);
   const cdts::CooperativeTaskSpace<double, 7, 7, 7> three(

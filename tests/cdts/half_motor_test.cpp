@@ -82,6 +82,20 @@ TEST(HalfMotor, JacobianMatchesFiniteDifferencesOfTheFormula) {
   }
 }
 
+// Issue 15 (conventions §3): J_h_mr written into any Eigen matrix or block (e.g. a corner of a
+// larger matrix), bit for bit the pointer form, in both charts and both hemispheres.
+TEST(HalfMotor, JacobianWrittenIntoBlocksEqualsThePointerForm) {
+  std::mt19937 rng(163);
+  const std::vector<Motor<double>> motors = hard_motors(rng);
+  for (std::size_t k = 0; k < motors.size(); k += 7)
+    for (const Chart chart : {Chart::screw, Chart::decoupled}) {
+      Eigen::Matrix<double, 8, 8> J;
+      const Motor<double> H = cdts::half_motor(motors[k], chart, &J);
+      test::expect_block_form_matches(
+          H, J, [&](auto&& out) { return cdts::half_motor(motors[k], chart, out); });
+    }
+}
+
 TEST(HalfMotor, RotationByPiIsFiniteAndAValidHalf) {
   for (const Chart chart : {Chart::screw, Chart::decoupled}) {
     const Motor<double> M =

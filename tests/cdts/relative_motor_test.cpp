@@ -52,6 +52,29 @@ TEST(RelativeMotor, DynamicSizesGiveTheSameResult) {
   EXPECT_EQ((Jd - Js).cwiseAbs().maxCoeff(), 0.0);
 }
 
+// Issue 15 (conventions §3): J_mr_q written into any Eigen matrix or block, bit for bit the
+// pointer form, fixed and dynamic joint counts.
+TEST(RelativeMotor, JacobianWrittenIntoBlocksEqualsThePointerForm) {
+  std::mt19937 rng(15);
+  for (int trial = 0; trial < 20; ++trial) {
+    const RandomChain c1 = RandomChain::make(rng, 7), c2 = RandomChain::make(rng, 6);
+    const Eigen::Matrix<double, 7, 1> q1 = test::random_configuration<7>(rng, 7);
+    const Eigen::Matrix<double, 6, 1> q2 = test::random_configuration<6>(rng, 6);
+    const auto a1 = c1.evaluate<7>(q1);
+    const auto a2 = c2.evaluate<6>(q2);
+    cdts::MotorJacobian<double, 13> J;
+    const Motor<double> M_r = cdts::relative_motor(a1, a2, &J);
+    test::expect_block_form_matches(M_r, J,
+                                    [&](auto&& out) { return cdts::relative_motor(a1, a2, out); });
+    const auto d1 = c1.evaluate<Eigen::Dynamic>(Eigen::VectorXd(q1));
+    const auto d2 = c2.evaluate<Eigen::Dynamic>(Eigen::VectorXd(q2));
+    cdts::MotorJacobian<double, Eigen::Dynamic> Jd;
+    const Motor<double> M_rd = cdts::relative_motor(d1, d2, &Jd);
+    test::expect_block_form_matches(M_rd, Jd,
+                                    [&](auto&& out) { return cdts::relative_motor(d1, d2, out); });
+  }
+}
+
 TEST(RelativeMotor, EqualsTheDualQuaternionRelativePose) {
   std::mt19937 rng(13);
   for (int trial = 0; trial < 200; ++trial) {

@@ -2,10 +2,15 @@
 // Test helpers of the CDTS tests: random motors, small random serial chains with their own
 // (deliberately naive, O(N²)) analytic Jacobian, configurations with a chosen relative rotation,
 // and finite-difference wrappers. Nothing here uses the CDTS headers.
+#include <gtest/gtest.h>
+
 #include <Eigen/Core>
 #include <array>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <random>
+#include <stdexcept>
 #include <vector>
 
 #include "common/jacobian_tester.hpp"
@@ -140,6 +145,70 @@ inline void prescribe_relative_motor(const RandomChain& c1,
   const Motor<double> M1 = c1.evaluate<N1>(q1).motor;
   const Motor<double> M2_raw = c2.evaluate<N2>(q2).motor;
   c2.tool = normalized(Motor<double>(reverse(M2_raw) * M1 * reverse(M_r)));
+}
+
+}  // namespace conga::test
+
+namespace conga::test {
+
+/// True when a and b have the same size and the same bits in every coefficient.
+template <class A, class B>
+inline bool same_bits(const Eigen::MatrixBase<A>& a, const Eigen::MatrixBase<B>& b) {
+  if (a.rows() != b.rows() || a.cols() != b.cols()) return false;
+  for (Eigen::Index j = 0; j < a.cols(); ++j)
+    for (Eigen::Index i = 0; i < a.rows(); ++i)
+      if (std::bit_cast<std::uint64_t>(double(a(i, j))) !=
+          std::bit_cast<std::uint64_t>(double(b(i, j))))
+        return false;
+  return true;
+}
+
+/// Issue 15 (conventions §3): the block form of a Jacobian call, `call(J)` with J any Eigen
+/// matrix or block, gives the pointer form's value and Jacobian bit for bit — in a matrix of the
+/// exact type, in a fixed-size and in a run-time sized block of a bigger matrix at an unaligned
+/// offset (every other coefficient left as it was), and in a dynamic matrix — and refuses a
+/// block of the wrong run-time size (one column more, one row fewer) with std::invalid_argument
+/// before writing anything.
+template <class MV, int Rows, int Cols, class Call>
+inline void expect_block_form_matches(const MV& value,
+                                      const Eigen::Matrix<double, Rows, Cols>& J,
+                                      Call&& call) {
+  const auto same_value = [&](const MV& other) {
+    for (int k = 0; k < MV::size; ++k)
+      if (std::bit_cast<std::uint64_t>(other[k]) != std::bit_cast<std::uint64_t>(value[k]))
+        return false;
+    return true;
+  };
+  const Eigen::Index rows = J.rows(), cols = J.cols();
+  constexpr double sentinel = -7.25;
+
+  Eigen::Matrix<double, Rows, Cols> exact(rows, cols);
+  EXPECT_TRUE(same_value(call(exact)));
+  EXPECT_TRUE(same_bits(exact, J));
+
+  Eigen::MatrixXd big = Eigen::MatrixXd::Constant(rows + 3, cols + 5, sentinel);
+  EXPECT_TRUE(same_value(call(big.block(1, 2, rows, cols))));
+  EXPECT_TRUE(same_bits(big.block(1, 2, rows, cols), J));
+  big.block(1, 2, rows, cols).setConstant(sentinel);
+  EXPECT_TRUE((big.array() == sentinel).all()) << "written outside the block";
+
+  if constexpr (Cols != Eigen::Dynamic) {
+    Eigen::Matrix<double, Rows + 3, Cols + 5> fixed_big;
+    fixed_big.setConstant(sentinel);
+    EXPECT_TRUE(same_value(call(fixed_big.template block<Rows, Cols>(3, 1))));
+    EXPECT_TRUE(same_bits(fixed_big.template block<Rows, Cols>(3, 1), J));
+    fixed_big.template block<Rows, Cols>(3, 1).setConstant(sentinel);
+    EXPECT_TRUE((fixed_big.array() == sentinel).all()) << "written outside the block";
+  }
+
+  Eigen::MatrixXd dynamic(rows, cols);
+  EXPECT_TRUE(same_value(call(dynamic)));
+  EXPECT_TRUE(same_bits(dynamic, J));
+
+  Eigen::MatrixXd wrong = Eigen::MatrixXd::Constant(rows + 1, cols + 1, sentinel);
+  EXPECT_THROW((void)call(wrong.topLeftCorner(rows, cols + 1)), std::invalid_argument);
+  EXPECT_THROW((void)call(wrong.topLeftCorner(rows - 1, cols)), std::invalid_argument);
+  EXPECT_TRUE((wrong.array() == sentinel).all()) << "written before the size check";
 }
 
 }  // namespace conga::test

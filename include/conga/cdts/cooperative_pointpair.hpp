@@ -35,25 +35,52 @@ Point<T> end_effector_point(const ArmKinematics<T, N>& arm,
   return sandwich_jacobian(arm.motor, arm.jacobian, origin<T>(), *J_x_q);
 }
 
+namespace detail {
+
+/// The Jacobian forms' body (eq. 13–14) into a 10 × (N1 + N2) matrix or view.
+template <class T, class D1, class D2, class Out>
+PointPair<T> cooperative_pointpair_jacobian(const Point<T>& X1,
+                                            const Eigen::MatrixBase<D1>& J_x1_q1,
+                                            const Point<T>& X2,
+                                            const Eigen::MatrixBase<D2>& J_x2_q2,
+                                            Out& J_p_q) {
+  // eq. 13: dX1 ∧ X2; eq. 14: X1 ∧ dX2 (the two terms of each are the sandwich's, folded into
+  // J_x1, J_x2). Each is a fixed 10×5 map applied to the point Jacobian.
+  multiply_columns<false>(right_product_matrix<ProductKind::outer, masks::point>(X2), J_x1_q1,
+                          J_p_q.leftCols(J_x1_q1.cols()));
+  multiply_columns<false>(left_product_matrix<ProductKind::outer, masks::point>(X1), J_x2_q2,
+                          J_p_q.rightCols(J_x2_q2.cols()));
+  return X1 ^ X2;
+}
+
+}  // namespace detail
+
 /// P = X1 ∧ X2 from the two points and their Jacobians (any column counts), J_p_q (10 × (N1+N2),
-/// rows = the 10 grade-2 blades in blade order {e23, e31, e12, e1∞, e2∞, e3∞, e01, e02, e03, e0∞}).
+/// rows = the 10 grade-2 blades in blade order {e23, e31, e12, e1∞, e2∞, e3∞, e01, e02, e03, e0∞};
+/// resized when dynamic; nullptr: P alone).
 template <class T, class D1, class D2, int N>
 PointPair<T> cooperative_pointpair(const Point<T>& X1,
                                    const Eigen::MatrixBase<D1>& J_x1_q1,
                                    const Point<T>& X2,
                                    const Eigen::MatrixBase<D2>& J_x2_q2,
                                    MultivectorJacobian<T, masks::point_pair, N>* J_p_q) {
-  if (J_p_q != nullptr) {
-    const Eigen::Index n1 = J_x1_q1.cols(), n2 = J_x2_q2.cols();
-    J_p_q->resize(10, n1 + n2);
-    // eq. 13: dX1 ∧ X2; eq. 14: X1 ∧ dX2 (the two terms of each are the sandwich's, folded into
-    // J_x1, J_x2). Each is a fixed 10×5 map applied to the point Jacobian.
-    J_p_q->leftCols(n1) =
-        right_product_matrix<ProductKind::outer, masks::point>(X2).lazyProduct(J_x1_q1);
-    J_p_q->rightCols(n2) =
-        left_product_matrix<ProductKind::outer, masks::point>(X1).lazyProduct(J_x2_q2);
-  }
-  return X1 ^ X2;
+  if (J_p_q == nullptr) return X1 ^ X2;
+  J_p_q->resize(10, J_x1_q1.cols() + J_x2_q2.cols());
+  return detail::cooperative_pointpair_jacobian(X1, J_x1_q1, X2, J_x2_q2, *J_p_q);
+}
+
+/// The same, writing J_p_q into an Eigen matrix or a block of one, 10 × (N1 + N2)
+/// (conventions §3): compile-time sizes that differ do not compile, run-time sizes that differ
+/// throw std::invalid_argument before anything is written. Bit for bit the pointer form.
+template <class T, class D1, class D2, class DerivedJ>
+PointPair<T> cooperative_pointpair(const Point<T>& X1,
+                                   const Eigen::MatrixBase<D1>& J_x1_q1,
+                                   const Point<T>& X2,
+                                   const Eigen::MatrixBase<D2>& J_x2_q2,
+                                   const Eigen::MatrixBase<DerivedJ>& J_p_q) {
+  auto J = detail::output_jacobian<T, 10, joint_sum(D1::ColsAtCompileTime, D2::ColsAtCompileTime)>(
+      J_p_q, J_x1_q1.cols() + J_x2_q2.cols(), "cooperative_pointpair");
+  return detail::cooperative_pointpair_jacobian(X1, J_x1_q1, X2, J_x2_q2, J);
 }
 
 /// P = (M1 e0 M̃1) ∧ (M2 e0 M̃2) (eq. 11) with J_p_q (eq. 12–14), columns [q1 | q2].
@@ -68,6 +95,21 @@ PointPair<T> cooperative_pointpair(
   const Point<T> X1 = end_effector_point(arm1, &J_x1);
   const Point<T> X2 = end_effector_point(arm2, &J_x2);
   return cooperative_pointpair(X1, J_x1, X2, J_x2, J_p_q);
+}
+
+/// The same, writing J_p_q into an Eigen matrix or a block of one, 10 × (N1 + N2) (checked as
+/// above). Bit for bit the pointer form.
+template <class T, int N1, int N2, class DerivedJ>
+PointPair<T> cooperative_pointpair(const ArmKinematics<T, N1>& arm1,
+                                   const ArmKinematics<T, N2>& arm2,
+                                   const Eigen::MatrixBase<DerivedJ>& J_p_q) {
+  auto J = detail::output_jacobian<T, 10, joint_sum(N1, N2)>(J_p_q, arm1.joints() + arm2.joints(),
+                                                             "cooperative_pointpair");
+  MultivectorJacobian<T, masks::point, N1> J_x1;
+  MultivectorJacobian<T, masks::point, N2> J_x2;
+  const Point<T> X1 = end_effector_point(arm1, &J_x1);
+  const Point<T> X2 = end_effector_point(arm2, &J_x2);
+  return detail::cooperative_pointpair_jacobian(X1, J_x1, X2, J_x2, J);
 }
 
 }  // namespace conga::cdts

@@ -97,12 +97,32 @@ class CooperativeTaskSpace {
     return X;
   }
 
-  /// W = X_1 ∧ … ∧ X_k and, when J_w_q is given, ∂W/∂q (rows × dof(), columns [q_1 | … | q_k]).
+  /// W = X_1 ∧ … ∧ X_k and, when J_w_q is given, ∂W/∂q (rows × dof(), columns [q_1 | … | q_k];
+  /// resized when dynamic; nullptr: W alone).
   template <class Derived>
   Primitive cooperative_primitive(const Eigen::MatrixBase<Derived>& q,
                                   PrimitiveJacobian* J_w_q = nullptr) const {
     check(q);
     if (J_w_q == nullptr) return detail::wedge_range<0, arms>(points(q));
+    J_w_q->resize(mask_size(primitive_mask), dof());
+    return primitive_with_jacobian(q, *J_w_q);
+  }
+  /// The same, writing ∂W/∂q into an Eigen matrix or a block of one, rows × dof()
+  /// (conventions §3): compile-time sizes that differ do not compile, run-time sizes that differ
+  /// throw std::invalid_argument before anything is written. Bit for bit the pointer form.
+  template <class Derived, class DerivedJ>
+  Primitive cooperative_primitive(const Eigen::MatrixBase<Derived>& q,
+                                  const Eigen::MatrixBase<DerivedJ>& J_w_q) const {
+    check(q);
+    auto J = detail::output_jacobian<T, mask_size(primitive_mask), joints_at_compile_time>(
+        J_w_q, dof(), "CooperativeTaskSpace::cooperative_primitive");
+    return primitive_with_jacobian(q, J);
+  }
+
+ private:
+  /// The Jacobian forms' body, into a matrix or view of the right size.
+  template <class Derived, class Out>
+  Primitive primitive_with_jacobian(const Eigen::MatrixBase<Derived>& q, Out& J_w_q) const {
     std::array<Point<T>, arms> X;
     std::tuple<MultivectorJacobian<T, masks::point, N>...> J_x;
     for_each_chain([&](auto I, const auto& chain) {
@@ -110,20 +130,18 @@ class CooperativeTaskSpace {
       arm.motor = chain.end_effector(segment<I>(q), &arm.jacobian);
       X[I] = end_effector_point(arm, &std::get<I>(J_x));
     });
-    J_w_q->resize(mask_size(primitive_mask), dof());
     for_each_chain([&](auto I, const auto&) {
       constexpr std::size_t i = decltype(I)::value;
       const auto prefix = detail::wedge_range<0, i>(X);
       const auto suffix = detail::wedge_range<i + 1, arms>(X);
       const auto& J = std::get<i>(J_x);
       map_columns<T, masks::point>(
-          J, J_w_q->middleCols(offsets_[i], J.cols()),
+          J, J_w_q.middleCols(offsets_[i], J.cols()),
           [&](const Point<T>& dX) { return Primitive((prefix ^ dX) ^ suffix); });
     });
     return detail::wedge_range<0, arms>(X);
   }
 
- private:
   template <class Derived>
   void check(const Eigen::MatrixBase<Derived>& q) const {
     if (q.size() != dof())

@@ -45,8 +45,9 @@ template <class T>
   return M[0] < T(0) ? T(-1) : T(1);
 }
 
-template <class T>
-[[nodiscard]] Motor<T> screw(const Motor<T>& M, Eigen::Matrix<T, 8, 8>* J) {
+/// J: nullptr, an 8×8 matrix or a view of one (Eigen::Ref).
+template <class T, class Out>
+[[nodiscard]] Motor<T> screw(const Motor<T>& M, Out* J) {
   using std::sqrt;
   const T s = hemisphere_sign(M);
   Motor<T> m;
@@ -78,8 +79,8 @@ template <class T>
   return H;
 }
 
-template <class T>
-[[nodiscard]] Motor<T> decoupled(const Motor<T>& M, Eigen::Matrix<T, 8, 8>* J) {
+template <class T, class Out>
+[[nodiscard]] Motor<T> decoupled(const Motor<T>& M, Out* J) {
   using std::sqrt;
   const T s = hemisphere_sign(M);
   const Rotor<T> R = rotor_part(M);
@@ -116,8 +117,13 @@ template <class T>
         right_product_matrix<ProductKind::geometric, translation, dual>(S);
     const Eigen::Matrix<T, 4, 4> D_times =
         left_product_matrix<ProductKind::geometric, masks::rotor, dual>(half_D);
+    // Evaluated into a fixed matrix first: written straight into J, Eigen's choice of kernel
+    // would depend on J's alignment (see multiply_columns), and the block form could differ in the
+    // last bit.
+    const Eigen::Matrix<T, 4, 8> dual_rows =
+        T(0.5) * times_S.lazyProduct(J_d) + D_times.lazyProduct(J_s);
     J->template topRows<4>() = J_s;
-    J->template bottomRows<4>() = T(0.5) * times_S.lazyProduct(J_d) + D_times.lazyProduct(J_s);
+    J->template bottomRows<4>() = dual_rows;
   }
   return H;
 }
@@ -127,11 +133,23 @@ template <class T>
 /// M_{r/2} = exp(½ log M_r) in the given chart (eq. 8), and J_h_mr = ∂M_{r/2}/∂M_r (8×8), the
 /// matrix J_exp(½ log M_r) · ½ · J_log(M_r) of eq. 10 (see the file comment for the closed form).
 /// Finite for every M_r with a non-zero rotor part; M_r and −M_r give the same result.
+/// nullptr: M_{r/2} alone.
 template <class T>
 [[nodiscard]] Motor<T> half_motor(const Motor<T>& M_r,
                                   Chart chart = Chart::decoupled,
                                   Eigen::Matrix<T, 8, 8>* J_h_mr = nullptr) {
   return chart == Chart::decoupled ? detail::decoupled(M_r, J_h_mr) : detail::screw(M_r, J_h_mr);
+}
+
+/// The same, writing J_h_mr into an Eigen matrix or a block of one (8×8, e.g. a corner of a larger
+/// matrix; conventions §3): compile-time sizes that differ do not compile, run-time sizes that
+/// differ throw std::invalid_argument before anything is written. Bit for bit the pointer form.
+template <class T, class DerivedJ>
+[[nodiscard]] Motor<T> half_motor(const Motor<T>& M_r,
+                                  Chart chart,
+                                  const Eigen::MatrixBase<DerivedJ>& J_h_mr) {
+  auto J = detail::output_jacobian<T, 8, 8>(J_h_mr, 8, "half_motor");
+  return chart == Chart::decoupled ? detail::decoupled(M_r, &J) : detail::screw(M_r, &J);
 }
 
 }  // namespace conga::cdts

@@ -25,6 +25,8 @@
 /// Output matrices are written in place (lvalue matrices, or block expressions such as
 /// `J.leftCols<7>()` passed as temporaries) and must already have the right size.
 #include <Eigen/Core>
+#include <stdexcept>
+#include <string>
 #include <type_traits>
 #include <utility>
 
@@ -56,6 +58,68 @@ inline void write_column(Out&& J, Eigen::Index j, const Multivector<T, M>& x) {
       Derived::RowsAtCompileTime == Eigen::Dynamic || Derived::RowsAtCompileTime == mask_size(M),
       "the output Jacobian's row count is not the number of blades of the result");
   for (int i = 0; i < mask_size(M); ++i) J(i, j) = x.c[static_cast<std::size_t>(i)];
+}
+
+/// out = A · in, or out += A · in (Accumulate), for a fixed-size map A and the same bits whatever
+/// out is. Eigen evaluates `out = A.lazyProduct(in)` with its packet kernel or its scalar kernel
+/// (which add in different orders) depending on how out's columns are aligned, so a product
+/// written into an unaligned block of a bigger matrix could differ in the last bit from the same
+/// product written into a matrix. A destination with a run-time outer stride (the Eigen::Ref of
+/// the block forms) therefore gets one column at a time, each evaluated into a fixed-size column
+/// vector (always the packet kernel) and then stored; a matrix or a block of one (the pointer
+/// forms: 8, 4 or 10 rows, every column aligned alike) gets the whole product at once, which is
+/// the same kernel without the extra stores. The block-form tests check that both agree bit for
+/// bit (conventions §3; a compiler that fuses multiply-adds on its own, e.g. g++ -O3 with FMA, may
+/// round the two differently). out must not overlap `in`.
+template <bool Accumulate, class DA, class DIn, class Out>
+inline void multiply_columns(const Eigen::MatrixBase<DA>& A,
+                             const Eigen::MatrixBase<DIn>& in,
+                             Out&& out) {
+  constexpr int rows = DA::RowsAtCompileTime, inner = DA::ColsAtCompileTime;
+  static_assert(rows != Eigen::Dynamic && inner != Eigen::Dynamic, "the map must be fixed-size");
+  using T = typename DA::Scalar;
+  eigen_assert(in.rows() == inner && out.rows() == rows && out.cols() == in.cols());
+  const typename DA::PlainObject& a = A.derived();  // a reference when A is a matrix
+  if constexpr (std::remove_cvref_t<Out>::OuterStrideAtCompileTime != Eigen::Dynamic) {
+    if constexpr (Accumulate) {
+      out += a.lazyProduct(in);
+    } else {
+      out = a.lazyProduct(in);
+    }
+  } else {
+    for (Eigen::Index j = 0; j < in.cols(); ++j) {
+      const Eigen::Matrix<T, rows, 1> column = a.lazyProduct(in.col(j));
+      if constexpr (Accumulate) {
+        out.col(j) += column;
+      } else {
+        out.col(j) = column;
+      }
+    }
+  }
+}
+
+/// The view an output Jacobian is written through (conventions §3): J, a matrix or a block of one
+/// (column-major, unit inner stride), must be Rows × cols. Compile-time sizes that differ do not
+/// compile; run-time sizes that differ throw std::invalid_argument naming `who`, before anything
+/// is written (a fixed-size view of a smaller block would be written past its end).
+template <class T, int Rows, int Cols, class Derived>
+[[nodiscard]] Eigen::Ref<Eigen::Matrix<T, Rows, Cols>> output_jacobian(
+    const Eigen::MatrixBase<Derived>& J, Eigen::Index cols, const char* who) {
+  static_assert(std::is_same_v<typename Derived::Scalar, T>,
+                "the Jacobian must have the operands' scalar type");
+  static_assert(bool(Derived::Flags & Eigen::LvalueBit), "the Jacobian must be writable");
+  static_assert(Derived::RowsAtCompileTime == Eigen::Dynamic || Derived::RowsAtCompileTime == Rows,
+                "the Jacobian's row count is not the number of blades of the result");
+  static_assert(Cols == Eigen::Dynamic || Derived::ColsAtCompileTime == Eigen::Dynamic ||
+                    Derived::ColsAtCompileTime == Cols,
+                "the Jacobian's column count is not the number of joints");
+  if (J.rows() != Rows || J.cols() != cols)
+    throw std::invalid_argument(std::string("conga::cdts::") + who + ": the Jacobian block is " +
+                                std::to_string(J.rows()) + "x" + std::to_string(J.cols()) +
+                                ", expected " + std::to_string(Rows) + "x" + std::to_string(cols));
+  // Eigen's idiom for an expression given as an output (its "writing functions" guide).
+  return Eigen::Ref<Eigen::Matrix<T, Rows, Cols>>(
+      const_cast<Eigen::MatrixBase<Derived>&>(J).derived());
 }
 
 template <class X>
