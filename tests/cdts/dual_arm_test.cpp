@@ -195,6 +195,67 @@ TEST(DualArmWorkspace, ArmKinematicsAreTheChainsEndEffectorAndJacobian) {
 #pragma GCC diagnostic pop
 }
 
+// Issue 15: motor_jacobian(Motion::arm1|arm2) is the matrix the chain computes arm k's Jacobian
+// into (no padded copy): arm k's columns are bit for bit the chain's own Jacobian and the other
+// arm's columns exactly +0, whichever quantity asked for the arms' FK first, over several
+// configurations; a NaN in arm 1's q reaches arm 1's columns only.
+template <class System>
+void expect_arm_jacobians_in_their_own_columns(const System& system, std::mt19937& rng) {
+  cdts::DualArmWorkspace<double, System::Chain1::joints_at_compile_time,
+                         System::Chain2::joints_at_compile_time>
+      ws(system);
+  const int n1 = system.dof1(), n2 = system.dof2();
+  const Eigen::MatrixXd zero1 = Eigen::MatrixXd::Zero(8, n1), zero2 = Eigen::MatrixXd::Zero(8, n2);
+  for (int trial = 0; trial < 10; ++trial) {
+    auto q = test::random_configuration(rng, system);
+    if (trial == 9) q[0] = std::numeric_limits<double>::quiet_NaN();
+    ws.set_configuration(q);
+    if (trial % 2 == 1) (void)ws.absolute_motor_jacobian();  // FK with Jacobians asked elsewhere
+    typename System::Chain1::MotorJacobian J1;
+    typename System::Chain2::MotorJacobian J2;
+    const Motor<double> M1 = system.arm1().end_effector(q.head(n1), &J1);
+    const Motor<double> M2 = system.arm2().end_effector(q.tail(n2), &J2);
+    const auto& padded1 = ws.motor_jacobian(cdts::Motion::arm1);
+    const auto& padded2 = ws.motor_jacobian(cdts::Motion::arm2);
+    EXPECT_TRUE(test::same_bits(padded1.leftCols(n1), J1)) << trial;
+    EXPECT_TRUE(test::same_bits(padded2.rightCols(n2), J2)) << trial;
+    EXPECT_TRUE(test::same_bits(padded1.rightCols(n2), zero2)) << trial;
+    EXPECT_TRUE(test::same_bits(padded2.leftCols(n1), zero1)) << trial;
+    for (int k = 0; k < 8; ++k) {
+      EXPECT_EQ(std::bit_cast<std::uint64_t>(ws.motor(cdts::Motion::arm1)[k]),
+                std::bit_cast<std::uint64_t>(M1[k]));
+      EXPECT_EQ(std::bit_cast<std::uint64_t>(ws.motor(cdts::Motion::arm2)[k]),
+                std::bit_cast<std::uint64_t>(M2[k]));
+    }
+    EXPECT_TRUE(test::same_bits(ws.arm1_kinematics().jacobian, J1)) << trial;
+    EXPECT_TRUE(test::same_bits(ws.arm2_kinematics().jacobian, J2)) << trial;
+  }
+  // White box: the stacked matrix is where the chain writes. After a new configuration, a
+  // quantity that needs the arms' Jacobians (here M_r's) leaves arm 1's new Jacobian in it, before
+  // motor_jacobian(Motion::arm1) is asked again (a padded copy would still hold the old one).
+  const auto& padded1 = ws.motor_jacobian(cdts::Motion::arm1);
+  const auto q = test::random_configuration(rng, system);
+  ws.set_configuration(q);
+  (void)ws.relative_motor_jacobian();
+  typename System::Chain1::MotorJacobian J1;
+  (void)system.arm1().end_effector(q.head(n1), &J1);
+  EXPECT_TRUE(test::same_bits(padded1.leftCols(n1), J1));
+  EXPECT_EQ(&padded1, &ws.motor_jacobian(cdts::Motion::arm1));
+}
+
+TEST(DualArmWorkspace, ArmMotorJacobiansAreTheChainsJacobiansInTheirOwnColumns) {
+  std::mt19937 rng(59);
+  expect_arm_jacobians_in_their_own_columns(test::panda_system(), rng);
+  expect_arm_jacobians_in_their_own_columns(test::panda_7_6_system(), rng);
+  const auto rig = test::panda_system();
+  const cdts::DualArm<double, Eigen::Dynamic, Eigen::Dynamic> dynamic(
+      rig.arm1().cast<double, Eigen::Dynamic>(), rig.arm2().cast<double, Eigen::Dynamic>());
+  expect_arm_jacobians_in_their_own_columns(dynamic, rng);
+  const cdts::DualArm<double, 7, Eigen::Dynamic> mixed(
+      rig.arm1(), test::six_joint_panda().cast<double, Eigen::Dynamic>());
+  expect_arm_jacobians_in_their_own_columns(mixed, rng);
+}
+
 TEST(DualArmWorkspace, BadInputGivesClearErrorsOrDocumentedNaN) {
   const auto system = test::panda_system();
   cdts::DualArmWorkspace<double, 7, 7> ws(system);

@@ -12,7 +12,9 @@
 /// M1 and M2 are world-frame end-effector motors and every CDTS quantity is in the world frame.
 ///
 /// Caching: `set_configuration` only stores q. The first accessor that needs an arm's FK runs it
-/// (motor only, or motor and 8×N Jacobian when a Jacobian is asked for); each derived quantity
+/// (motor only, or motor and 8×N_k Jacobian when a Jacobian is asked for; the chain writes that
+/// Jacobian straight into arm k's columns of the stacked 8×N matrix `motor_jacobian(Motion::armK)`,
+/// whose other columns stay zero, so no copy is made); each derived quantity
 /// (relative motor, absolute motor per chart, translator, points, pointpair, with or without
 /// Jacobian) is computed the first time it is asked for and kept until q changes. Setting a q equal
 /// (bitwise; double and float only) to the current one keeps everything, so several residual terms
@@ -110,7 +112,9 @@ class DualArmWorkspace {
     arm1_.jacobian.resize(8, system_.dof1());
     arm2_.jacobian.resize(8, system_.dof2());
     J_mr_q_.resize(8, n);
-    for (auto& J : J_mk_q_) J.resize(8, n);
+    // The other arm's columns of each arm's stacked Jacobian are zero once and for all: the chain
+    // only ever writes its own block (arm_with_jacobian).
+    for (auto& J : J_mk_q_) J.setZero(8, n);
     for (auto& J : J_ma_q_) J.resize(8, n);
     for (auto& J : J_ta_q_) J.resize(4, n);
     J_x1_q1_.resize(5, system_.dof1());
@@ -183,8 +187,10 @@ class DualArmWorkspace {
   /// End-effector motor of arm k in the world frame (FK only, eq. 4).
   const Motor<T>& motor1();
   const Motor<T>& motor2();
-  /// End-effector motor of arm k and its 8 × N_k analytic Jacobian ∂M_k/∂q_k (eq. 4–5), computed
-  /// on the first call after set_configuration. (`DualArm::arm1()` is the chain itself.)
+  /// End-effector motor of arm k and its 8 × N_k analytic Jacobian ∂M_k/∂q_k (eq. 4–5), as a
+  /// value the CDTS functions take: a copy of arm k's columns of motor_jacobian(Motion::armK),
+  /// made on the first call after set_configuration (the workspace itself reads those columns in
+  /// place). (`DualArm::arm1()` is the chain itself.)
   const ArmKinematics<T, N1>& arm1_kinematics();
   const ArmKinematics<T, N2>& arm2_kinematics();
   [[deprecated("use arm1_kinematics(); DualArm::arm1() is the chain")]] const ArmKinematics<T, N1>&
@@ -212,7 +218,7 @@ class DualArmWorkspace {
   /// M1, M2, M_r or M_a(chart).
   const Motor<T>& motor(Motion motion, Chart chart = Chart::decoupled);
   /// Its Jacobian with respect to all of q (8 × N; an arm's motor has zero columns for the other
-  /// arm's joints).
+  /// arm's joints: for Motion::arm1/arm2 this is the matrix the chain computes its Jacobian into).
   const MotorJacobianType& motor_jacobian(Motion motion, Chart chart = Chart::decoupled);
 
   // ---- geometric (twist) Jacobians, 6 × N, rows [linear; angular] -------------------------
@@ -255,8 +261,8 @@ class DualArmWorkspace {
     cached_point2_jacobian = 1u << 9,
     cached_pointpair_value = 1u << 10,
     cached_pointpair_jacobian = 1u << 11,
-    cached_arm1_padded = 1u << 20,
-    cached_arm2_padded = 1u << 21,
+    cached_arm1_copy = 1u << 20,
+    cached_arm2_copy = 1u << 21,
   };
   static constexpr unsigned cached_absolute_value[2] = {1u << 12, 1u << 13};
   static constexpr unsigned cached_absolute_jacobian[2] = {1u << 14, 1u << 15};
@@ -294,18 +300,38 @@ class DualArmWorkspace {
     }
     return arm_storage<K>();
   }
+  /// Arm k's 8 × N_k Jacobian: its columns of the stacked J_mk_q_[k − 1] (a fixed-size block when
+  /// N_k is fixed), valid after arm_with_jacobian<K>().
   template <int K>
-  const auto& arm_with_jacobian() {
+  auto arm_jacobian() {
+    MotorJacobianType& J = J_mk_q_[K - 1];
+    if constexpr (K == 1) {
+      if constexpr (N1 != Eigen::Dynamic) {
+        return J.template leftCols<N1>();
+      } else {
+        return J.leftCols(system_.dof1());
+      }
+    } else {
+      if constexpr (N2 != Eigen::Dynamic) {
+        return J.template rightCols<N2>();
+      } else {
+        return J.rightCols(system_.dof2());
+      }
+    }
+  }
+  /// FK of arm k with its Jacobian, written by the chain into arm_jacobian<K>() (no copy).
+  template <int K>
+  const Motor<T>& arm_with_jacobian() {
     constexpr unsigned value_bit = K == 1 ? cached_arm1_value : cached_arm2_value;
     constexpr unsigned jacobian_bit = K == 1 ? cached_arm1_jacobian : cached_arm2_jacobian;
+    auto& arm = arm_storage<K>();
     if (!has(jacobian_bit)) {
       require_configuration();
-      auto& arm = arm_storage<K>();
       const Motor<T> before = arm.motor;
       if constexpr (K == 1) {
-        arm.motor = system_.arm1().end_effector(q1(), &arm.jacobian);
+        arm.motor = system_.arm1().end_effector(q1(), arm_jacobian<1>());
       } else {
-        arm.motor = system_.arm2().end_effector(q2(), &arm.jacobian);
+        arm.motor = system_.arm2().end_effector(q2(), arm_jacobian<2>());
       }
       // The Jacobian pass must agree with any value computed before from the motor-only pass;
       // if it does not (bitwise), drop every derived value so that all results stay consistent.
@@ -314,23 +340,19 @@ class DualArmWorkspace {
             (cached_arm1_value | cached_arm1_jacobian | cached_arm2_value | cached_arm2_jacobian);
       mark(value_bit | jacobian_bit);
     }
-    return arm_storage<K>();
+    return arm.motor;
   }
+  /// arm_with_jacobian<K>() as an ArmKinematics value (its Jacobian copied out once per q).
   template <int K>
-  const MotorJacobianType& padded_arm_jacobian() {
-    constexpr unsigned bit = K == 1 ? cached_arm1_padded : cached_arm2_padded;
-    MotorJacobianType& J = J_mk_q_[K - 1];
+  const auto& arm_kinematics_copy() {
+    constexpr unsigned bit = K == 1 ? cached_arm1_copy : cached_arm2_copy;
+    (void)arm_with_jacobian<K>();
+    auto& arm = arm_storage<K>();
     if (!has(bit)) {
-      const auto& arm = arm_with_jacobian<K>();
-      J.setZero();
-      if constexpr (K == 1) {
-        J.leftCols(system_.dof1()) = arm.jacobian;
-      } else {
-        J.rightCols(system_.dof2()) = arm.jacobian;
-      }
+      arm.jacobian = arm_jacobian<K>();
       mark(bit);
     }
-    return J;
+    return arm;
   }
   template <int K>
   const Point<T>& point_value() {
@@ -347,10 +369,13 @@ class DualArmWorkspace {
     constexpr unsigned bits = K == 1 ? (cached_point1_value | cached_point1_jacobian)
                                      : (cached_point2_value | cached_point2_jacobian);
     if (has(bits)) return;
+    // X_k = M_k e0 M̃_k with J_x = 2⟨(∂M_k) e0 M̃_k⟩₁, read from the arm's columns in place (the
+    // computation of end_effector_point(arm, &J)).
+    const Motor<T>& M = arm_with_jacobian<K>();
     if constexpr (K == 1) {
-      X1_ = end_effector_point(arm1_kinematics(), &J_x1_q1_);
+      X1_ = sandwich_jacobian(M, arm_jacobian<1>(), origin<T>(), J_x1_q1_);
     } else {
-      X2_ = end_effector_point(arm2_kinematics(), &J_x2_q2_);
+      X2_ = sandwich_jacobian(M, arm_jacobian<2>(), origin<T>(), J_x2_q2_);
     }
     mark(bits);
   }
@@ -372,9 +397,9 @@ class DualArmWorkspace {
   bool has_configuration_ = false;
   unsigned valid_ = 0;
 
-  ArmKinematics<T, N1> arm1_;
+  ArmKinematics<T, N1> arm1_;  // the motor; the Jacobian only as arm1_kinematics()' copy
   ArmKinematics<T, N2> arm2_;
-  MotorJacobianType J_mk_q_[2];  // arm k's Jacobian padded to all of q
+  MotorJacobianType J_mk_q_[2];  // arm k's Jacobian, in its own columns of all of q (the storage)
   Motor<T> M_r_;
   MotorJacobianType J_mr_q_;
   Motor<T> M_a_[2];
@@ -404,12 +429,12 @@ auto DualArmWorkspace<T, N1, N2>::motor2() -> const Motor<T>& {
 
 template <class T, int N1, int N2>
 auto DualArmWorkspace<T, N1, N2>::arm1_kinematics() -> const ArmKinematics<T, N1>& {
-  return arm_with_jacobian<1>();
+  return arm_kinematics_copy<1>();
 }
 
 template <class T, int N1, int N2>
 auto DualArmWorkspace<T, N1, N2>::arm2_kinematics() -> const ArmKinematics<T, N2>& {
-  return arm_with_jacobian<2>();
+  return arm_kinematics_copy<2>();
 }
 
 template <class T, int N1, int N2>
@@ -424,9 +449,9 @@ auto DualArmWorkspace<T, N1, N2>::relative_motor() -> const Motor<T>& {
 template <class T, int N1, int N2>
 auto DualArmWorkspace<T, N1, N2>::relative_motor_jacobian() -> const MotorJacobianType& {
   if (!has(cached_relative_jacobian)) {
-    const auto& a1 = arm1_kinematics();
-    const auto& a2 = arm2_kinematics();
-    M_r_ = cdts::relative_motor(a1, a2, &J_mr_q_);
+    const Motor<T>& M1 = arm_with_jacobian<1>();
+    const Motor<T>& M2 = arm_with_jacobian<2>();
+    M_r_ = detail::relative_motor_jacobian(M1, arm_jacobian<1>(), M2, arm_jacobian<2>(), J_mr_q_);
     mark(cached_relative_value | cached_relative_jacobian);
   }
   return J_mr_q_;
@@ -447,7 +472,8 @@ auto DualArmWorkspace<T, N1, N2>::absolute_motor_jacobian(Chart chart) -> const 
   const int c = index(chart);
   if (!has(cached_absolute_jacobian[c])) {
     const auto& J_mr = relative_motor_jacobian();
-    M_a_[c] = cdts::absolute_motor(M_r_, J_mr, arm2_kinematics(), chart, &J_ma_q_[c]);
+    const Motor<T>& M2 = arm_with_jacobian<2>();
+    M_a_[c] = detail::absolute_motor_jacobian(M_r_, J_mr, M2, arm_jacobian<2>(), chart, J_ma_q_[c]);
     mark(cached_absolute_value[c] | cached_absolute_jacobian[c]);
   }
   return J_ma_q_[c];
@@ -495,9 +521,11 @@ auto DualArmWorkspace<T, N1, N2>::motor_jacobian(Motion motion, Chart chart)
     -> const MotorJacobianType& {
   switch (motion) {
     case Motion::arm1:
-      return padded_arm_jacobian<1>();
+      (void)arm_with_jacobian<1>();
+      return J_mk_q_[0];
     case Motion::arm2:
-      return padded_arm_jacobian<2>();
+      (void)arm_with_jacobian<2>();
+      return J_mk_q_[1];
     case Motion::relative:
       return relative_motor_jacobian();
     case Motion::absolute:

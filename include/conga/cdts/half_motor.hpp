@@ -117,13 +117,16 @@ template <class T, class Out>
         right_product_matrix<ProductKind::geometric, translation, dual>(S);
     const Eigen::Matrix<T, 4, 4> D_times =
         left_product_matrix<ProductKind::geometric, masks::rotor, dual>(half_D);
-    // Evaluated into a fixed matrix first: written straight into J, Eigen's choice of kernel
-    // would depend on J's alignment (see multiply_columns), and the block form could differ in the
-    // last bit.
-    const Eigen::Matrix<T, 4, 8> dual_rows =
-        T(0.5) * times_S.lazyProduct(J_d) + D_times.lazyProduct(J_s);
     J->template topRows<4>() = J_s;
-    J->template bottomRows<4>() = dual_rows;
+    const auto dual_rows = T(0.5) * times_S.lazyProduct(J_d) + D_times.lazyProduct(J_s);
+    if constexpr (Out::OuterStrideAtCompileTime != Eigen::Dynamic) {
+      J->template bottomRows<4>() = dual_rows;
+    } else {
+      // A view (the block form) gets the rows evaluated into a fixed matrix first: written
+      // straight into it, Eigen's choice of kernel would depend on its alignment
+      // (multiply_columns), and the two forms could differ in the last bit.
+      J->template bottomRows<4>() = Eigen::Matrix<T, 4, 8>(dual_rows);
+    }
   }
   return H;
 }

@@ -38,26 +38,27 @@ class LineAlignmentResidual
   void evaluate(Workspace& ws, R&& r, J* J_r_q) const {
     // Jacobian first: the arms' FK-with-Jacobian pass then provides the motors the values use too
     // (the chain's motor-only pass may differ from it by rounding).
+    // The arms' Jacobians are read in place, as their columns of the stacked motor Jacobians.
+    const typename Workspace::MotorJacobianType* J1 = nullptr;
+    const typename Workspace::MotorJacobianType* J2 = nullptr;
     if (J_r_q != nullptr) {
-      (void)ws.arm1_kinematics();
-      (void)ws.arm2_kinematics();
+      J1 = &ws.motor_jacobian(Motion::arm1);
+      J2 = &ws.motor_jacobian(Motion::arm2);
     }
     const auto Y1 = apply(ws.motor1(), line1_);
     const auto Y2 = apply(ws.motor2(), line2_);
     if (J_r_q != nullptr) {
-      const auto& a1 = ws.arm1_kinematics();
-      const auto& a2 = ws.arm2_kinematics();
-      const Eigen::Index n1 = a1.joints(), n2 = a2.joints();
+      const Eigen::Index n1 = ws.system().dof1(), n2 = ws.system().dof2();
       // Arm 1: dY1 × Y2 with dY1 = 2⟨dM1 L1 M̃1⟩; arm 2: Y1 × dY2. Each a fixed map · J_k.
       constexpr Mask m1 = Differential1::result_mask, m2 = Differential2::result_mask;
       const Eigen::Matrix<T, rows_at_compile_time, 8> map1 =
           right_product_matrix<ProductKind::commutator, m1, blades>(Y2).lazyProduct(
-              sandwich_matrix(a1.motor, line1_));
+              sandwich_matrix(ws.motor1(), line1_));
       const Eigen::Matrix<T, rows_at_compile_time, 8> map2 =
           left_product_matrix<ProductKind::commutator, m2, blades>(Y1).lazyProduct(
-              sandwich_matrix(a2.motor, line2_));
-      J_r_q->leftCols(n1) = map1.lazyProduct(a1.jacobian);
-      J_r_q->rightCols(n2) = map2.lazyProduct(a2.jacobian);
+              sandwich_matrix(ws.motor2(), line2_));
+      J_r_q->leftCols(n1) = map1.lazyProduct(J1->leftCols(n1));
+      J_r_q->rightCols(n2) = map2.lazyProduct(J2->rightCols(n2));
     }
     detail::write_value(r, Multivector<T, blades>(commutator(Y1, Y2)));
   }
