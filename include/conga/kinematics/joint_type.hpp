@@ -1,6 +1,8 @@
 #pragma once
 /// The kind of a joint: one enum for the whole library (the dynamics' `dynamics::JointType` is
-/// this type).
+/// this type). The URDF loader's `urdf::JointDescription::Type` names what the file says and maps
+/// onto it in `urdf::load_chain`: revolute → revolute, continuous → revolute with position limits
+/// ±∞, prismatic → prismatic (docs/conventions.md §2).
 #include <string_view>
 
 namespace conga {

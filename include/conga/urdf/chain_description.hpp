@@ -27,7 +27,10 @@ struct BodyInertia {
 struct JointDescription {
   /// The joint types a chain can move along. URDF `fixed` joints never appear here (they are folded
   /// into origins), nor do joints locked through `LoadOptions::lock_joints`; `floating` and
-  /// `planar` joints on the path are a `LoadError`.
+  /// `planar` joints on the path are a `LoadError`. This is the file's vocabulary; the library's
+  /// one joint enum is `conga::JointType` (kinematics/joint_type.hpp), onto which `load_chain`
+  /// maps revolute → revolute, continuous → revolute with lower = −∞ and upper = +∞, prismatic →
+  /// prismatic (docs/conventions.md §2).
   enum class Type {
     revolute,    ///< rotation about `axis`, position limits from the URDF
     continuous,  ///< rotation about `axis` without position limits (lower = −∞, upper = +∞)
