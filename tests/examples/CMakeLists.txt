@@ -24,10 +24,11 @@ endif()
 # The example programs' tests, in one program: each of the first six files tests one program,
 # which it runs; solver_iterations checks the solver's iteration claim on the four constrained
 # experiments (docs/benchmarks.md, optim): both constraint methods, default options, through the
-# experiments' own functions.
+# experiments' own functions; example_runner tests the helper that runs them (its scratch
+# directories are removed after each test).
 set(example_programs reach_point reach_circle align_axes reach_plane demo balance_plate)
-conga_add_test_group(examples_tests TESTS ${example_programs} solver_iterations COST 10
-                     LIBS nlohmann_json::nlohmann_json)
+conga_add_test_group(examples_tests TESTS ${example_programs} solver_iterations example_runner
+                     COST 10 LIBS nlohmann_json::nlohmann_json)
 conga_example_experiment_setup(examples_tests)
 target_link_libraries(examples_tests PRIVATE conga_example_experiments)
 target_compile_definitions(examples_tests PRIVATE

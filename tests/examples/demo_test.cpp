@@ -28,7 +28,7 @@ void expect_pictures(const fs::path& folder, const std::string& output) {
 }
 
 TEST(Demo, PrintsEveryClaimAndWritesThePicturesWhereItSays) {
-  const fs::path dir = scratch_directory("demo");
+  const auto dir = scratch_directory("demo");
   const fs::path folder = dir / "pictures";
   const ProgramRun run =
       run_program("'" + std::string(CONGA_DEMO_PROGRAM) + "' '" + folder.string() + "'");
@@ -40,7 +40,7 @@ TEST(Demo, PrintsEveryClaimAndWritesThePicturesWhereItSays) {
 }
 
 TEST(Demo, DefaultFolderIsUnderTheCurrentDirectory) {
-  const fs::path dir = scratch_directory("demo_default");
+  const auto dir = scratch_directory("demo_default");
   const ProgramRun run =
       run_program("cd '" + dir.string() + "' && '" + std::string(CONGA_DEMO_PROGRAM) + "'");
   EXPECT_NE(run.exit_code, 1) << run.output;
@@ -50,7 +50,7 @@ TEST(Demo, DefaultFolderIsUnderTheCurrentDirectory) {
 TEST(Demo, PicturesThatCannotBeWrittenGiveExitStatusThree) {
   // Regression (issue 17): the demo exited 0 when it could not write its pictures.
   if (!CONGA_TEST_HAVE_RENDER) GTEST_SKIP() << "conga was built without the renderer";
-  const fs::path dir = scratch_directory("demo_unwritable");
+  const auto dir = scratch_directory("demo_unwritable");
   const fs::path in_the_way = dir / "pictures";
   std::ofstream(in_the_way) << "a file where the folder should be\n";
   const ProgramRun run =

@@ -14,6 +14,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <system_error>
 
 #include <conga/algebra/eigen.hpp>
 #include <conga/robots.hpp>
@@ -46,13 +47,40 @@ inline ProgramRun run_program(const std::string& command) {
   return run;
 }
 
-/// A fresh, empty directory for one test's files.
-inline std::filesystem::path scratch_directory(const std::string& name) {
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
-                                    ("conga_examples_" + name + "_" + std::to_string(getpid()));
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
+/// A fresh, empty directory for one test's files, removed with everything in it when the object
+/// goes out of scope: at the end of the test, and also when an ASSERT ends it early or it throws
+/// (only a crash of the test program leaves it behind). Hold it in a local (`const auto dir =
+/// scratch_directory(…)`), not in a copied std::filesystem::path, which would outlive it.
+class ScratchDirectory {
+ public:
+  explicit ScratchDirectory(const std::string& name)
+      : path_(std::filesystem::temp_directory_path() /
+              ("conga_examples_" + name + "_" + std::to_string(getpid()))) {
+    std::filesystem::remove_all(path_);
+    std::filesystem::create_directories(path_);
+  }
+  ~ScratchDirectory() {
+    std::error_code ignored;  // a destructor must not throw; a leftover is only untidy
+    std::filesystem::remove_all(path_, ignored);
+  }
+  ScratchDirectory(const ScratchDirectory&) = delete;
+  ScratchDirectory& operator=(const ScratchDirectory&) = delete;
+
+  [[nodiscard]] const std::filesystem::path& path() const noexcept { return path_; }
+  operator const std::filesystem::path&() const& noexcept { return path_; }  // NOLINT: a path
+  // `std::filesystem::path dir = scratch_directory(…)` would remove the directory at once.
+  operator const std::filesystem::path&() const&& = delete;
+  [[nodiscard]] std::filesystem::path operator/(const std::filesystem::path& p) const {
+    return path_ / p;
+  }
+  [[nodiscard]] std::string string() const { return path_.string(); }
+
+ private:
+  std::filesystem::path path_;
+};
+
+inline ScratchDirectory scratch_directory(const std::string& name) {
+  return ScratchDirectory(name);
 }
 
 inline json read_json(const std::filesystem::path& path) {

@@ -114,7 +114,7 @@ TEST(ReachPointProgram, RejectsAnEmptyPathAndOnePathForBothOutputs) {
   EXPECT_NE(run.output.find("--json needs a non-empty path"), std::string::npos) << run.output;
   run = run_program(program + " --png ''");
   EXPECT_EQ(run.exit_code, 1) << run.output;
-  const std::filesystem::path dir = scratch_directory("reach_point_same_path");
+  const auto dir = scratch_directory("reach_point_same_path");
   const std::string same = (dir / "out").string();
   run =
       run_program(program + " --json '" + same + "' --png '" + (dir / "." / "out").string() + "'");
