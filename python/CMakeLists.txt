@@ -29,6 +29,7 @@ nanobind_add_module(_core NOMINSIZE
     src/dense.cpp
     src/kinematics.cpp
     src/batch.cpp
+    src/batch_kernels.cpp
     src/dynamics.cpp
     src/cdts.cpp
     src/optim.cpp
@@ -37,6 +38,10 @@ nanobind_add_module(_core NOMINSIZE
     src/residuals_77.cpp
     src/residuals_66.cpp
     src/residuals_76.cpp)
+# The batch loops (src/batch_kernels.cpp: a portable and an AVX2 + FMA copy, chosen at run time)
+# at -O3: it changes no result (no -ffast-math), and the loop over configurations gains from it
+# (docs/python.md: the C++ loop's measurements). The last -O on the command line wins.
+set_source_files_properties(src/batch_kernels.cpp PROPERTIES COMPILE_OPTIONS -O3)
 # CONGA_PYTHON_PREBUILT: the build directory of a CMake preset of this same source tree (e.g.
 # build/release, after `cmake --build`). scripts/test_python.sh passes it so that the extension
 # links the component archives already compiled there (PIC static libraries: conga::precompiled,
@@ -118,7 +123,8 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/_core.pyi DESTINATION conga COMPONENT 
 
 # A small C++ program printing the same quantities as the bindings with every bit (hex floats);
 # tests/python compares against it. Built beside the extension, never installed.
-add_executable(conga_python_reference src/reference.cpp src/reference_sim.cpp)
+add_executable(conga_python_reference src/reference.cpp src/reference_sim.cpp
+                                      src/batch_kernels.cpp)
 target_link_libraries(conga_python_reference PRIVATE ${conga_python_precompiled}
                                                      ${conga_python_sim})
 target_compile_options(conga_python_reference PRIVATE -Wall -Wextra -Wpedantic -Werror)

@@ -9,8 +9,9 @@ pinocchio (`pin`), dqrobotics and pygafro, each on its own Panda model. A peer i
 interpreter when it imports here, else in `--peers-python` (an interpreter with them installed,
 e.g. `python3 -m venv /tmp/peers && /tmp/peers/bin/pip install numpy pin dqrobotics pygafro`)
 by benchmarks/python/bench_peers.py, else shown as "-". Below the table: batch FK + Jacobian
-throughput per core (into new arrays, and into reused `out=` arrays, which saves the page faults
-of fresh memory), and the load average (the figures mean little on a busy machine).
+throughput per core for each batch kernel this CPU runs (into new arrays, and into reused
+`out=` arrays, which saves the page faults of fresh memory), and the load average (the figures
+mean little on a busy machine).
 """
 import argparse
 import glob
@@ -76,18 +77,25 @@ def conga_times():
 
 
 def batch_rates(n=200000):
+    """{(kernel, threads, reuse): M configurations/s per core} for every batch kernel this CPU
+    runs (conga.batch_kernels())."""
     panda = conga.franka_panda()
     rng = np.random.default_rng(0)
     Q = rng.uniform(panda.lower_limits(), panda.upper_limits(), size=(n, 7))
     out = (np.empty((n, 8)), np.empty((n, 8, 7)))
     rates = {}
-    for threads in (1, 2):
-        for reuse in (False, True):
-            best = min(timeit.repeat(
-                lambda: conga.fk_jacobian_batch(panda, Q, threads=threads,
-                                                out=out if reuse else None),
-                number=1, repeat=5))
-            rates[threads, reuse] = n / best / 1e6 / threads  # per core
+    try:
+        for kernel in conga.batch_kernels():
+            conga.set_batch_kernel(kernel)
+            for threads in (1, 2):
+                for reuse in (False, True):
+                    best = min(timeit.repeat(
+                        lambda: conga.fk_jacobian_batch(panda, Q, threads=threads,
+                                                        out=out if reuse else None),
+                        number=1, repeat=5))
+                    rates[kernel, threads, reuse] = n / best / 1e6 / threads  # per core
+    finally:
+        conga.set_batch_kernel("auto")
     return rates
 
 
@@ -136,12 +144,17 @@ def main():
         row += [fmt(peers.get(name, {}).get(key)) for name in PEERS]
         print("| %s |" % " | ".join(row))
     print()
-    loop = cpp.get("fk_jacobian_loop")
-    print("fk_jacobian_batch, M configurations/s per core: %.2f on 1 thread, %.2f on 2 threads; "
-          "into reused out= arrays %.2f and %.2f; the same loop in C++ (200000 configurations, "
-          "preallocated outputs): %s"
-          % (rates[1, False], rates[2, False], rates[1, True], rates[2, True],
-             fmt(1.0 / loop if loop else None)))
+    calls = cpp.get("fk_jacobian_single_call_loop")
+    print("fk_jacobian_batch, M configurations/s per core (the default kernel: %s). C++: one "
+          "single call per row in a loop (200000 configurations, preallocated outputs) %s"
+          % (conga.batch_kernel(), fmt(1.0 / calls if calls else None)))
+    for kernel in conga.batch_kernels():
+        loop = cpp.get("fk_jacobian_loop_" + kernel)
+        print("  %-8s: %.2f on 1 thread, %.2f on 2 threads; into reused out= arrays %.2f and "
+              "%.2f; the same loop in C++: %s"
+              % (kernel, rates[kernel, 1, False], rates[kernel, 2, False],
+                 rates[kernel, 1, True], rates[kernel, 2, True],
+                 fmt(1.0 / loop if loop else None)))
     print("cpus: %d, load average before %s, after %s"
           % (os.cpu_count(), tuple(round(x, 2) for x in load_before),
              tuple(round(x, 2) for x in os.getloadavg())))

@@ -1,35 +1,32 @@
 // Batch forward kinematics over an (n, dof) array: one C++ loop, the GIL released, optionally
-// split over several threads. Each row gives the same bits as the single call on that row.
+// split over several threads. The loops themselves are in batch_kernels.cpp, compiled for more
+// than one instruction set: with the `portable` kernel each row gives the same bits as the single
+// call on that row, with `avx2_fma` the same up to FMA rounding (docs/python.md).
 #include <string>
+#include <vector>
 
 #include <nanobind/stl/pair.h>
+#include <nanobind/stl/string.h>
+#include <nanobind/stl/vector.h>
 
+#include "batch_kernels.hpp"
 #include "common.hpp"
 
 namespace conga::python {
 
 namespace {
 
-template <int R, int N>
-using RowMajorBlock =
-    Eigen::Map<Eigen::Matrix<double, R, N, (N == 1 ? Eigen::ColMajor : Eigen::RowMajor)>>;
-
-template <class C>
-using ConfigMap = Eigen::Map<const typename C::Configuration>;
-
 OutArray fk_batch(const PyChain& c, const BatchArray& Q, int threads, nb::handle out_motors) {
   return std::visit(
       [&](const auto& chain) {
-        using C = std::decay_t<decltype(chain)>;
         const Eigen::Index dof = chain.dof();
         const double* q = checked_batch(Q, dof, "fk_batch: Q");
         const std::size_t n = Q.shape(0);
         OutBuffer out = output_array(out_motors, {n, 8}, q, n * dof, "fk_batch: out");
+        // Read once, so that every block of this call runs the same kernel.
+        const BatchKernel kernel = batch_kernel();
         parallel_for(n, threads, [&](std::size_t begin, std::size_t end) {
-          for (std::size_t i = begin; i < end; ++i) {
-            const Motor<double> M = chain.end_effector(ConfigMap<C>(q + i * dof, dof));
-            std::copy(M.c.begin(), M.c.end(), out.data + 8 * i);
-          }
+          fk_rows(kernel, chain, BatchBlock{q, out.data, nullptr, begin, end});
         });
         return out.array;
       },
@@ -41,19 +38,18 @@ OutArray fk_batch(const PyChain& c, const BatchArray& Q, int threads, nb::handle
 struct MotorJacobianKind {
   static constexpr int rows = 8;
   template <class C>
-  using Matrix = typename C::MotorJacobian;
-  template <class C, class Q, class J>
-  static Motor<double> evaluate(const C& chain, const Q& q, J& jacobian, JacobianFrame) {
-    return chain.end_effector(q, &jacobian);
+  static void rows_of(BatchKernel kernel, const C& chain, const BatchBlock& block, JacobianFrame) {
+    fk_jacobian_rows(kernel, chain, block);
   }
 };
 struct GeometricJacobianKind {
   static constexpr int rows = 6;
   template <class C>
-  using Matrix = typename C::GeometricJacobian;
-  template <class C, class Q, class J>
-  static Motor<double> evaluate(const C& chain, const Q& q, J& jacobian, JacobianFrame frame) {
-    return chain.end_effector(q, &jacobian, frame);
+  static void rows_of(BatchKernel kernel,
+                      const C& chain,
+                      const BatchBlock& block,
+                      JacobianFrame frame) {
+    fk_geometric_rows(kernel, chain, block, frame);
   }
 };
 
@@ -67,8 +63,6 @@ std::pair<OutArray, OutArray> jacobian_batch(const PyChain& c,
                                              const char* what) {
   return std::visit(
       [&](const auto& chain) {
-        using C = std::decay_t<decltype(chain)>;
-        constexpr int N = C::joints_at_compile_time;
         constexpr int R = Kind::rows;
         const Eigen::Index dof = chain.dof();
         const std::string q_name = std::string(what) + ": Q",
@@ -90,13 +84,10 @@ std::pair<OutArray, OutArray> jacobian_batch(const PyChain& c,
             input, out_name.c_str());
         if (motors.data < jacobians.data + n * R * dof && jacobians.data < motors.data + n * 8)
           throw std::invalid_argument(std::string(what) + ": the two output arrays overlap");
+        const BatchKernel kernel = batch_kernel();
         parallel_for(n, threads, [&](std::size_t begin, std::size_t end) {
-          typename Kind::template Matrix<C> J(R, dof);
-          for (std::size_t i = begin; i < end; ++i) {
-            const Motor<double> M = Kind::evaluate(chain, ConfigMap<C>(q + i * dof, dof), J, frame);
-            std::copy(M.c.begin(), M.c.end(), motors.data + 8 * i);
-            RowMajorBlock<R, N>(jacobians.data + R * dof * i, R, dof) = J;
-          }
+          Kind::rows_of(kernel, chain, BatchBlock{q, motors.data, jacobians.data, begin, end},
+                        frame);
         });
         return std::make_pair(motors.array, jacobians.array);
       },
@@ -116,9 +107,26 @@ std::pair<OutArray, OutArray> fk_geometric_batch(
   return jacobian_batch<GeometricJacobianKind>(c, Q, frame, threads, out, "fk_geometric_batch");
 }
 
+std::vector<std::string> batch_kernel_names() {
+  std::vector<std::string> out;
+  for (const BatchKernel kernel : available_batch_kernels()) out.emplace_back(name_of(kernel));
+  return out;
+}
+
 }  // namespace
 
 void bind_batch(nb::module_& m) {
+  m.def(
+      "batch_kernel", [] { return std::string(name_of(batch_kernel())); },
+      "The loop the batch calls (fk_batch, fk_jacobian_batch, fk_geometric_batch) run: "
+      "'avx2_fma' (compiled for AVX2 and FMA, chosen when the CPU has both; rows equal the "
+      "single calls up to FMA rounding) or 'portable' (rows equal the single calls bit for bit).");
+  m.def("batch_kernels", &batch_kernel_names,
+        "The batch loops this build has and this CPU runs, slowest first.");
+  m.def(
+      "set_batch_kernel", [](const std::string& name) { set_batch_kernel(name); }, nb::arg("name"),
+      "Chooses the batch loop for this process: 'portable', 'avx2_fma' or 'auto' (the fastest "
+      "available, the default). ValueError for an unknown name or one this CPU cannot run.");
   m.def("fk_batch", &fk_batch, nb::arg("chain"), nb::arg("Q"), nb::arg("threads") = 1,
         nb::arg("out").none() = nb::none(),
         "End-effector motors of every row of Q (n, dof) float64 C-contiguous: (n, 8). Runs "

@@ -12,6 +12,7 @@
 
 #include <Eigen/Core>
 
+#include "batch_kernels.hpp"
 #include "conga/algebra.hpp"
 #include "conga/cdts.hpp"
 #include "conga/dynamics.hpp"
@@ -86,8 +87,11 @@ int time_calls() {
                 keep(ws.absolute_motor_jacobian());
               }));
   {
-    // The loop fk_jacobian_batch runs, in C++: 200000 configurations spread over the joint
-    // ranges, the motors and row-major Jacobians written into preallocated arrays.
+    // The loops fk_jacobian_batch runs, in C++: 200000 configurations spread over the joint
+    // ranges, the motors and row-major Jacobians written into preallocated arrays. First one
+    // single call per row in a plain loop (this file's -O2, the build's instruction set), then
+    // each batch kernel of batch_kernels.cpp; `fk_jacobian_loop` is the one the batch calls pick
+    // on this CPU.
     constexpr int rows = 200000;
     std::vector<double> Q(7 * rows), motors(8 * rows), jacobians(56 * rows);
     const auto lower = panda.lower_limits(), upper = panda.upper_limits();
@@ -107,7 +111,21 @@ int time_calls() {
           keep(jacobians);
         },
         1);
-    std::printf("fk_jacobian_loop %.1f\n", ns / rows);
+    std::printf("fk_jacobian_single_call_loop %.1f\n", ns / rows);
+    for (const python::BatchKernel kernel : python::available_batch_kernels()) {
+      const double kernel_ns = time_ns(
+          [&](int) {
+            python::fk_jacobian_rows(kernel, panda,
+                                     python::BatchBlock{Q.data(), motors.data(), jacobians.data(),
+                                                        0, static_cast<std::size_t>(rows)});
+            keep(motors);
+            keep(jacobians);
+          },
+          1);
+      std::printf("fk_jacobian_loop_%s %.1f\n", python::name_of(kernel), kernel_ns / rows);
+      if (kernel == python::batch_kernel())
+        std::printf("fk_jacobian_loop %.1f\n", kernel_ns / rows);
+    }
   }
   auto model = dynamics::model_from_chain(rig.arm1);
   dynamics::Data<double, 7> data(model);

@@ -26,10 +26,17 @@ def test_fk_and_jacobians(ref, panda, k):
 
 
 def test_batch_rows_equal_the_single_calls(ref, panda):
+    # The portable batch loop (test_batch_kernels.py checks the AVX2 + FMA one, which differs
+    # from the single calls by FMA rounding).
     Q = np.stack([q_of(ref, k) for k in range(4)])
-    motors = conga.fk_batch(panda, Q)
-    m2, J = conga.fk_jacobian_batch(panda, Q, threads=2)
-    m3, G = conga.fk_geometric_batch(panda, Q, conga.JacobianFrame.world_aligned, threads=0)
+    conga.set_batch_kernel("portable")
+    try:
+        motors = conga.fk_batch(panda, Q)
+        m2, J = conga.fk_jacobian_batch(panda, Q, threads=2)
+        m3, G = conga.fk_geometric_batch(panda, Q, conga.JacobianFrame.world_aligned,
+                                         threads=0)
+    finally:
+        conga.set_batch_kernel("auto")
     assert motors.shape == (4, 8) and J.shape == (4, 8, 7) and G.shape == (4, 6, 7)
     for k in range(4):
         assert same_bits(motors[k], ref["fk%d" % k])
