@@ -18,19 +18,22 @@
 
 namespace conga::detail {
 
-/// The kernel for |x| ≤ 1e5 (callers check `sincos_in_range` first), without branches.
-inline void sincos_reduced(double x, double& s, double& c) {
+/// The kernel for |x| ≤ 1e5 (callers check `sincos_in_range` first), without branches. V is
+/// double, or a g++/clang generic vector of doubles (conga::Lanes): the same operations on every
+/// element, so each element gets the bits of the double call.
+template <class V>
+inline void sincos_reduced(const V& x, V& s, V& c) {
   constexpr double two_over_pi = 0.6366197723675814;
   constexpr double pio2_1 = 1.5707963267341256;      // π/2, first 33 bits
   constexpr double pio2_2 = 6.077100506303966e-11;   // next 33 bits
   constexpr double pio2_3 = 2.0222662487959506e-21;  // the rest
   constexpr double round = 6755399441055744.0;       // 1.5·2^52: forces rounding to an integer
-  const double k = (x * two_over_pi + round) - round;
+  const V k = (x * two_over_pi + round) - round;
   // r + r_tail = x − k π/2: x − k·p1 is exact, Fast2Sum recovers the rounding of − k·p2.
-  const double t = x - k * pio2_1;
-  const double kp2 = k * pio2_2;
-  const double r = t - kp2;
-  const double r_tail = ((t - r) - kp2) - k * pio2_3;
+  const V t = x - k * pio2_1;
+  const V kp2 = k * pio2_2;
+  const V r = t - kp2;
+  const V r_tail = ((t - r) - kp2) - k * pio2_3;
   // sin r = r (1 + z S(z)), cos r = 1 + z C(z), z = r², Taylor coefficients ∓1/n!, Horner in z.
   constexpr double sin_taylor[8] = {
       -1.0 / 6,        1.0 / 120,        -1.0 / 5040,          1.0 / 362880,
@@ -44,22 +47,24 @@ inline void sincos_reduced(double x, double& s, double& c) {
                                     -1.0 / 87178291200,
                                     1.0 / 20922789888000,
                                     -1.0 / 6402373705728000};
-  const double z = r * r;
-  double ps = sin_taylor[7];
+  const V z = r * r;
+  V ps = V{} + sin_taylor[7];  // V{} + c: c in every element (folded, exact)
   for (int i = 6; i >= 0; --i) ps = sin_taylor[i] + z * ps;
-  double pc = cos_taylor[8];
+  V pc = V{} + cos_taylor[8];
   for (int i = 7; i >= 0; --i) pc = cos_taylor[i] + z * pc;
-  const double sr = r + r * z * ps;
-  const double cr = 1.0 + z * pc;
+  const V sr = r + r * z * ps;
+  const V cr = 1.0 + z * pc;
   // sin(r + δ) ≈ sin r + δ cos r, cos(r + δ) ≈ cos r − δ sin r for |δ| ≲ 1e-16.
-  const double sin_r = sr + r_tail * cr;
-  const double cos_r = cr - r_tail * sr;
+  const V sin_r = sr + r_tail * cr;
+  const V cos_r = cr - r_tail * sr;
   // Quadrant j = k − 4·round(k/4) in {−2, −1, 0, 1, 2}, without an integer conversion:
   // j = 0: (s, c); ±1: (±c, ∓s); ±2: (−s, −c).
-  const double j = k - 4.0 * ((k * 0.25 + round) - round);
-  const bool odd = j == 1.0 || j == -1.0;
-  const double sign_s = (j == 0.0 || j == 1.0) ? 1.0 : -1.0;
-  const double sign_c = (j == 0.0 || j == -1.0) ? 1.0 : -1.0;
+  // | rather than ||: the same for bools, element by element for vectors (then `odd` is a mask
+  // and ?: a blend).
+  const V j = k - 4.0 * ((k * 0.25 + round) - round);
+  const auto odd = (j == 1.0) | (j == -1.0);
+  const V sign_s = ((j == 0.0) | (j == 1.0)) ? 1.0 : -1.0;
+  const V sign_c = ((j == 0.0) | (j == -1.0)) ? 1.0 : -1.0;
   s = sign_s * (odd ? cos_r : sin_r);
   c = sign_c * (odd ? sin_r : cos_r);
 }
@@ -84,6 +89,8 @@ inline void sincos(const std::type_identity_t<T>& x, T& s, T& c) {
     }
     s = static_cast<T>(sd);
     c = static_cast<T>(cd);
+  } else if constexpr (requires { sincos_lanes(x, s, c); }) {
+    sincos_lanes(x, s, c);  // conga::Lanes: the kernel above in every lane at once
   } else {
     using std::cos;
     using std::sin;
