@@ -15,16 +15,24 @@
 //                      whose reference point is the end effector and axes the base's; Pinocchio:
 //                      computeFrameJacobian(LOCAL_WORLD_ALIGNED), which runs the FK itself)
 //   everything         conga only: M, link motors, ∂M/∂q and the geometric Jacobian in one pass
+//   batch_*            conga only: the same 64 configurations as one (64, 7) array through
+//                      ChainBatch<7, 4> (four configurations per pack), motors and row-major
+//                      Jacobians into (64, 8) and (64, rows, 7) arrays; `configuration` is the
+//                      time per configuration. single_call_loop_geometric_jacobian: the same
+//                      arrays filled by one single call per row, for comparison.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <numbers>
 #include <random>
+#include <vector>
 
 #include "conga/algebra/eigen.hpp"
+#include "conga/kinematics/batch.hpp"
 #include "conga/robots/franka_panda.hpp"
 
 #if defined(CONGA_HAVE_KDL)
@@ -161,6 +169,83 @@ void conga_everything(benchmark::State& state) {
   }
 }
 BENCHMARK(conga_everything);
+
+/// The 64 configurations as one row-major (64, 7) array, and outputs for a batch of them.
+struct BatchArrays {
+  std::vector<double> Q, motors, jacobians;
+  BatchArrays()
+      : Q(7 * kConfigurations), motors(8 * kConfigurations), jacobians(56 * kConfigurations) {
+    for (int k = 0; k < kConfigurations; ++k)
+      for (int j = 0; j < 7; ++j)
+        Q[static_cast<std::size_t>(7 * k + j)] = configurations()[static_cast<std::size_t>(k)][j];
+  }
+};
+
+void set_configuration_counter(benchmark::State& state) {
+  state.counters["configuration"] = benchmark::Counter(
+      kConfigurations, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
+void conga_batch_fk_end_effector(benchmark::State& state) {
+  const conga::ChainBatch<7, 4> batch(conga::robots::franka_panda());
+  BatchArrays a;
+  for (auto _ : state) {
+    batch.end_effector(a.Q.data(), 0, kConfigurations, a.motors.data());
+    benchmark::DoNotOptimize(a.motors.data());
+    benchmark::ClobberMemory();
+  }
+  set_configuration_counter(state);
+}
+BENCHMARK(conga_batch_fk_end_effector);
+
+void conga_batch_fk_analytic_jacobian(benchmark::State& state) {
+  const conga::ChainBatch<7, 4> batch(conga::robots::franka_panda());
+  BatchArrays a;
+  for (auto _ : state) {
+    batch.end_effector(a.Q.data(), 0, kConfigurations, a.motors.data(), a.jacobians.data());
+    benchmark::DoNotOptimize(a.motors.data());
+    benchmark::DoNotOptimize(a.jacobians.data());
+    benchmark::ClobberMemory();
+  }
+  set_configuration_counter(state);
+}
+BENCHMARK(conga_batch_fk_analytic_jacobian);
+
+void conga_batch_fk_geometric_jacobian(benchmark::State& state) {
+  const conga::ChainBatch<7, 4> batch(conga::robots::franka_panda());
+  BatchArrays a;
+  for (auto _ : state) {
+    batch.end_effector(a.Q.data(), 0, kConfigurations, a.motors.data(), a.jacobians.data(),
+                       conga::JacobianFrame::world_aligned);
+    benchmark::DoNotOptimize(a.motors.data());
+    benchmark::DoNotOptimize(a.jacobians.data());
+    benchmark::ClobberMemory();
+  }
+  set_configuration_counter(state);
+}
+BENCHMARK(conga_batch_fk_geometric_jacobian);
+
+void conga_single_call_loop_geometric_jacobian(benchmark::State& state) {
+  const conga::Chain<double, 7> panda = conga::robots::franka_panda();
+  BatchArrays a;
+  conga::Chain<double, 7>::GeometricJacobian J;
+  for (auto _ : state) {
+    for (int k = 0; k < kConfigurations; ++k) {
+      const auto row = static_cast<std::size_t>(k);
+      const conga::Motor<double> M =
+          panda.end_effector(Eigen::Map<const Eigen::Matrix<double, 7, 1>>(&a.Q[7 * row]), &J,
+                             conga::JacobianFrame::world_aligned);
+      std::copy(M.c.begin(), M.c.end(), &a.motors[8 * row]);
+      Eigen::Map<Eigen::Matrix<double, 6, 7, Eigen::RowMajor>> out(&a.jacobians[42 * row]);
+      out = J;
+    }
+    benchmark::DoNotOptimize(a.motors.data());
+    benchmark::DoNotOptimize(a.jacobians.data());
+    benchmark::ClobberMemory();
+  }
+  set_configuration_counter(state);
+}
+BENCHMARK(conga_single_call_loop_geometric_jacobian);
 
 void conga_fk_end_effector_dynamic(benchmark::State& state) {
   const conga::Chain<double> panda = conga::robots::franka_panda().cast<double, Eigen::Dynamic>();

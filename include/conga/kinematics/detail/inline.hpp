@@ -11,3 +11,13 @@
 #define CONGA_KINEMATICS_ALWAYS_INLINE inline
 #endif
 #endif
+
+/// CONGA_KINEMATICS_FLATTEN: inline every call made by the function, recursively (g++, clang),
+/// for the batch loops (kinematics/batch.hpp).
+#if !defined(CONGA_KINEMATICS_FLATTEN)
+#if defined(__GNUC__) || defined(__clang__)
+#define CONGA_KINEMATICS_FLATTEN [[gnu::flatten]]
+#else
+#define CONGA_KINEMATICS_FLATTEN
+#endif
+#endif
