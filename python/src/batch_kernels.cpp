@@ -15,6 +15,11 @@
 // rare angles outside the sin/cos kernel's range) and to memory allocation for run-time sized
 // chains.
 //
+// For blocks of at least `packed_rows` rows of a 7- or 6-joint chain the AVX2 kernel evaluates
+// four configurations at a time (conga::ChainBatch, kinematics/batch.hpp), which fills the four
+// lanes of each AVX2 instruction; the portable kernel keeps the row loop, whose rows are the
+// single call's bits and which SSE2's two lanes barely speed up.
+//
 // Both copies are also flattened and compiled at -O3 (python/CMakeLists.txt), which the portable
 // copy gains from as well (measured in docs/python.md); neither flag changes a result: g++ and
 // clang only reorder floating-point arithmetic under -ffast-math, which conga never uses, so the
@@ -26,6 +31,8 @@
 #include <atomic>
 #include <stdexcept>
 #include <string>
+
+#include "conga/kinematics/batch.hpp"
 
 #if (defined(__x86_64__) || defined(_M_X64)) && (defined(__GNUC__) || defined(__clang__))
 #define CONGA_PYTHON_HAVE_AVX2_FMA 1
@@ -88,6 +95,23 @@ CONGA_PYTHON_AVX2_FMA_KERNEL void avx2_fma_kernel(const C& chain,
   batch_loop<Rows>(chain, b, frame);
 }
 
+/// The same rows four configurations at a time (ChainBatch: structure of arrays, one AVX2
+/// instruction per operation on four configurations).
+template <int Rows, int N>
+CONGA_PYTHON_AVX2_FMA_KERNEL void avx2_fma_packed_kernel(const ChainBatch<N, 4>& batch,
+                                                         const BatchBlock& b,
+                                                         JacobianFrame frame) {
+  if constexpr (Rows == 0) {
+    (void)frame;
+    batch.end_effector(b.q, b.begin, b.end, b.motors);
+  } else if constexpr (Rows == 8) {
+    (void)frame;
+    batch.end_effector(b.q, b.begin, b.end, b.motors, b.jacobians);
+  } else {
+    batch.end_effector(b.q, b.begin, b.end, b.motors, b.jacobians, frame);
+  }
+}
+
 bool cpu_has_avx2_fma() noexcept {
   // libgcc's (and compiler-rt's) CPU model, filled before main; it also checks that the OS
   // saves the AVX registers (XCR0), not only the CPUID bits.
@@ -96,10 +120,23 @@ bool cpu_has_avx2_fma() noexcept {
 }
 #endif
 
+/// Rows of a block from which the avx2_fma kernel packs configurations: building the packed
+/// chain takes tens of microseconds, packing saves about 0.1-0.2 µs per row.
+constexpr std::size_t packed_rows = 1024;
+
 template <int Rows, class C>
 void run(BatchKernel kernel, const C& chain, const BatchBlock& b, JacobianFrame frame) {
 #if CONGA_PYTHON_HAVE_AVX2_FMA
   if (kernel == BatchKernel::avx2_fma) {
+    constexpr int N = C::joints_at_compile_time;
+    if constexpr (N != Eigen::Dynamic) {
+      if (b.end - b.begin >= packed_rows) {
+        // Built here, outside the AVX2 function, so that only the evaluation is compiled wide.
+        const ChainBatch<N, 4> batch(chain);
+        avx2_fma_packed_kernel<Rows>(batch, b, frame);
+        return;
+      }
+    }
     avx2_fma_kernel<Rows>(chain, b, frame);
     return;
   }

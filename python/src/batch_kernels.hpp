@@ -5,9 +5,9 @@
 /// - `portable`: the build's own flags (x86-64 for a wheel, no FMA). Every row has the same bits
 ///   as the single call on that row.
 /// - `avx2_fma` (x86-64 only, on a CPU with AVX2 and FMA): the same code compiled for AVX2 and
-///   FMA. A fused multiply-add rounds once where the single call rounds twice, so rows differ
-///   from the single call in the last bits (tests/python/test_batch_kernels.py bounds by how
-///   much).
+///   FMA, four configurations at a time for long blocks of 7- and 6-joint chains. A fused
+///   multiply-add rounds once where the single call rounds twice, so rows differ from the single
+///   call in the last bits (tests/python/test_batch_kernels.py bounds by how much).
 ///
 /// The batch calls use the fastest kernel this CPU runs unless `set_batch_kernel` chose one.
 #include <cstddef>

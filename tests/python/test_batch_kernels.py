@@ -10,14 +10,16 @@ import conga
 REPO = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 EPS = np.finfo(float).eps
 
-# How far the AVX2 + FMA kernel may be from the single call. Both evaluate the same operations in
-# the same order; the only difference is that the AVX2 kernel fuses a*b + c into one rounding
-# where the single call rounds twice, which moves each intermediate by at most half an ulp. Every
-# coefficient passes through at most about 64 such roundings (7 joint products of up to 8 terms
-# each, the joint screw, the 6-term Jacobian product), all on quantities of size <= ~1 (unit
-# motors, a reach of about 1 m), so 64 ulps relative to max(1, |value|) bounds the difference.
-# Observed over 200 000 random Panda configurations: at most 4 ulps on the motors, 8 on dM/dq,
-# 29 on the body-frame geometric Jacobian.
+# How far the AVX2 + FMA kernel may be from the single call. It evaluates the same operations as
+# the single call; what differs is rounding only: it fuses a*b + c into one rounding where the
+# single call rounds twice, and where it packs four configurations (conga::ChainBatch) the six
+# terms of each dM/dq entry are summed in another order. Each such change moves an intermediate
+# by at most about an ulp. Every coefficient passes through at most about 64 roundings (7 joint
+# products of up to 8 terms each, the joint screw, the 6-term Jacobian product), all on
+# quantities of size <= ~1 (unit motors, a reach of about 1 m), so 64 ulps relative to
+# max(1, |value|) bounds the difference. Observed over 200 000 random Panda configurations
+# (packed and row by row alike): at most 4 ulps on the motors, 8 on dM/dq, 29 on the body-frame
+# geometric Jacobian.
 FMA_ULPS = 64
 FRAMES = (conga.JacobianFrame.world_aligned, conga.JacobianFrame.body)
 
@@ -90,9 +92,13 @@ def test_kernel_matches_the_single_calls(restore_kernel, name, make, kernel):
     expected = flatten(single_calls(chain, Q))
     conga.set_batch_kernel(kernel)
     assert conga.batch_kernel() == kernel
-    for threads in (1, 3):
-        got = flatten(batches(chain, Q, threads))
-        for g, e in zip(got, expected):
+    # 4000 rows on 1 and 3 threads: the avx2_fma kernel packs four configurations at a time
+    # (blocks of >= 1024 rows; 1333 = 4 * 333 + 1 leaves a row to the single call), 301 rows:
+    # it loops over rows.
+    small = slice(0, 301)
+    for threads, rows in ((1, slice(None)), (3, slice(None)), (1, small)):
+        got = flatten(batches(chain, np.ascontiguousarray(Q[rows]), threads))
+        for g, e in zip(got, (e[rows] for e in expected)):
             assert g.shape == e.shape
             if kernel == "portable":
                 # The build's own flags: the single call's bits.
