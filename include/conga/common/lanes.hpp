@@ -15,7 +15,14 @@
 #include <Eigen/Core>
 
 #include "conga/common/detail/sincos.hpp"
-#include "conga/kinematics/detail/inline.hpp"
+
+/// CONGA_LANES_INLINE: every pack operation is forced inline, so that a pack never crosses a
+/// call (and its lanes stay in one SIMD register).
+#if defined(__GNUC__) || defined(__clang__)
+#define CONGA_LANES_INLINE [[gnu::always_inline]] inline
+#else
+#define CONGA_LANES_INLINE inline
+#endif
 
 namespace conga {
 
@@ -55,12 +62,12 @@ struct Lanes {
 
   Lanes() = default;
   /// Every lane set to x (constants of a chain, literals such as T(0.5) in templated code).
-  CONGA_KINEMATICS_ALWAYS_INLINE Lanes(double x) {  // NOLINT: implicit, as a scalar literal is
+  CONGA_LANES_INLINE Lanes(double x) {  // NOLINT: implicit, as a scalar literal is
     for (int k = 0; k < W; ++k) v[k] = x;
   }
 
-  CONGA_KINEMATICS_ALWAYS_INLINE double& operator[](int k) { return v[k]; }
-  CONGA_KINEMATICS_ALWAYS_INLINE const double& operator[](int k) const { return v[k]; }
+  CONGA_LANES_INLINE double& operator[](int k) { return v[k]; }
+  CONGA_LANES_INLINE const double& operator[](int k) const { return v[k]; }
 
 #if defined(__GNUC__) || defined(__clang__)
   // The arithmetic through the compilers' generic vectors (one SIMD instruction per operation,
@@ -69,30 +76,30 @@ struct Lanes {
   // not depend on the instruction set a translation unit is compiled for.
   using Vector = typename detail::LanesVector<W>::type;  // W = 2, 4 or 8
   static_assert(sizeof(Vector) == 8 * W, "a generic vector of W doubles");
-#define CONGA_LANES_ASSIGN(op)                                                              \
-  CONGA_KINEMATICS_ALWAYS_INLINE Lanes& operator op##=(const Lanes& other) {                \
-    Vector a, b;                                                                            \
-    __builtin_memcpy(&a, v, sizeof a);                                                      \
-    __builtin_memcpy(&b, other.v, sizeof b);                                                \
-    a op## = b;                                                                             \
-    __builtin_memcpy(v, &a, sizeof a);                                                      \
-    return *this;                                                                           \
-  }                                                                                         \
-  CONGA_KINEMATICS_ALWAYS_INLINE friend Lanes operator op(const Lanes& a, const Lanes& b) { \
-    Lanes out = a;                                                                          \
-    out op## = b;                                                                           \
-    return out;                                                                             \
+#define CONGA_LANES_ASSIGN(op)                                                  \
+  CONGA_LANES_INLINE Lanes& operator op##=(const Lanes& other) {                \
+    Vector a, b;                                                                \
+    __builtin_memcpy(&a, v, sizeof a);                                          \
+    __builtin_memcpy(&b, other.v, sizeof b);                                    \
+    a op## = b;                                                                 \
+    __builtin_memcpy(v, &a, sizeof a);                                          \
+    return *this;                                                               \
+  }                                                                             \
+  CONGA_LANES_INLINE friend Lanes operator op(const Lanes& a, const Lanes& b) { \
+    Lanes out = a;                                                              \
+    out op## = b;                                                               \
+    return out;                                                                 \
   }
 #else
-#define CONGA_LANES_ASSIGN(op)                                                              \
-  CONGA_KINEMATICS_ALWAYS_INLINE Lanes& operator op##=(const Lanes& other) {                \
-    for (int k = 0; k < W; ++k) v[k] op## = other.v[k];                                     \
-    return *this;                                                                           \
-  }                                                                                         \
-  CONGA_KINEMATICS_ALWAYS_INLINE friend Lanes operator op(const Lanes& a, const Lanes& b) { \
-    Lanes out = a;                                                                          \
-    out op## = b;                                                                           \
-    return out;                                                                             \
+#define CONGA_LANES_ASSIGN(op)                                                  \
+  CONGA_LANES_INLINE Lanes& operator op##=(const Lanes& other) {                \
+    for (int k = 0; k < W; ++k) v[k] op## = other.v[k];                         \
+    return *this;                                                               \
+  }                                                                             \
+  CONGA_LANES_INLINE friend Lanes operator op(const Lanes& a, const Lanes& b) { \
+    Lanes out = a;                                                              \
+    out op## = b;                                                               \
+    return out;                                                                 \
   }
 #endif
   CONGA_LANES_ASSIGN(+)
@@ -101,12 +108,12 @@ struct Lanes {
   CONGA_LANES_ASSIGN(/)
 #undef CONGA_LANES_ASSIGN
 
-  CONGA_KINEMATICS_ALWAYS_INLINE friend Lanes operator-(const Lanes& a) {
+  CONGA_LANES_INLINE friend Lanes operator-(const Lanes& a) {
     Lanes out;
     for (int k = 0; k < W; ++k) out.v[k] = -a.v[k];
     return out;
   }
-  CONGA_KINEMATICS_ALWAYS_INLINE friend Lanes operator+(const Lanes& a) {
+  CONGA_LANES_INLINE friend Lanes operator+(const Lanes& a) {
     return a;
   }
 
@@ -120,7 +127,7 @@ struct Lanes {
     return !(a == b);
   }
 
-  CONGA_KINEMATICS_ALWAYS_INLINE friend Lanes sqrt(const Lanes& a) {
+  CONGA_LANES_INLINE friend Lanes sqrt(const Lanes& a) {
     Lanes out;
     for (int k = 0; k < W; ++k) out.v[k] = std::sqrt(a.v[k]);
     return out;
@@ -132,19 +139,19 @@ struct Lanes {
   }
   /// The library's sin/cos kernel lane by lane (detail::sincos: the same bits as for a double).
   /// sin and cos of the same argument share their range reduction once inlined.
-  CONGA_KINEMATICS_ALWAYS_INLINE friend Lanes sin(const Lanes& a) {
+  CONGA_LANES_INLINE friend Lanes sin(const Lanes& a) {
     Lanes s, c;
     sincos_lanes(a, s, c);
     return s;
   }
-  CONGA_KINEMATICS_ALWAYS_INLINE friend Lanes cos(const Lanes& a) {
+  CONGA_LANES_INLINE friend Lanes cos(const Lanes& a) {
     Lanes s, c;
     sincos_lanes(a, s, c);
     return c;
   }
   /// sin and cos of every lane: the branch-free kernel over all lanes first (a vector loop),
   /// then the rare lanes outside its range (|x| > 1e5, NaN, ±∞) redone by the library.
-  CONGA_KINEMATICS_ALWAYS_INLINE friend void sincos_lanes(const Lanes& x, Lanes& s, Lanes& c) {
+  CONGA_LANES_INLINE friend void sincos_lanes(const Lanes& x, Lanes& s, Lanes& c) {
 #if defined(__GNUC__) || defined(__clang__)
     Vector xv, sv, cv;
     __builtin_memcpy(&xv, x.v, sizeof xv);
