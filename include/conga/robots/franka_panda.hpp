@@ -77,7 +77,12 @@ inline LinkInertial<double> inertial(double m,
   return I;
 }
 
-inline Chain<double, 7> make_panda(PandaEndEffector ee, PandaVariant variant) {
+/// The double-precision Panda that franka_panda<T>() returns (or casts). A template only so that
+/// its body, which builds a whole chain and merges inertials, is compiled where a Panda is made,
+/// not in every translation unit that includes this header: it was 1.2 s of the 3.2 s that
+/// `#include <conga/conga.hpp>` with an empty main cost clang (docs/benchmarks.md, compile time).
+template <class = void>
+Chain<double, 7> make_panda(PandaEndEffector ee, PandaVariant variant) {
   constexpr double pi = std::numbers::pi;
   using Limits = JointLimits<double>;
   // FCI "Limits for Panda": q_min, q_max, q̇_max, q̈_max, τ_max, q⃛_max, τ̇_max.
@@ -166,6 +171,11 @@ inline Chain<double, 7> make_panda(PandaEndEffector ee, PandaVariant variant) {
   return Chain<double, 7>(std::move(def));
 }
 
+#if defined(CONGA_PRECOMPILED)
+// Compiled once in conga::precompiled (src/precompiled/robots.cpp).
+extern template Chain<double, 7> make_panda<>(PandaEndEffector, PandaVariant);
+#endif
+
 }  // namespace detail
 
 /// The Panda as a Chain<T, 7> with the base at the world origin (set_base() to mount it).
@@ -173,9 +183,9 @@ template <class T = double>
 [[nodiscard]] Chain<T, 7> franka_panda(PandaEndEffector ee = PandaEndEffector::tcp,
                                        PandaVariant variant = PandaVariant::arm_hand) {
   if constexpr (std::is_same_v<T, double>) {
-    return detail::make_panda(ee, variant);
+    return detail::make_panda<>(ee, variant);
   } else {
-    return detail::make_panda(ee, variant).template cast<T>();
+    return detail::make_panda<>(ee, variant).template cast<T>();
   }
 }
 
