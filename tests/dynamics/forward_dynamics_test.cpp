@@ -6,6 +6,7 @@
 
 #include <limits>
 
+#include "common/sanitizer.hpp"
 #include "conga/dynamics/energy.hpp"
 #include "conga/dynamics/franka_panda_friction.hpp"
 #include "conga/dynamics/rnea.hpp"
@@ -171,6 +172,7 @@ EnergyRun run_passive_panda(double dt, double duration) {
 }
 
 TEST(ForwardDynamics, PassiveArmConservesEnergyUnderRk4At1kHzFor10s) {
+  CONGA_SKIP_UNDER_SANITIZERS("ForwardDynamics.EnergyErrorShrinksAtFourthOrderInTheStep");
   const EnergyRun run = run_passive_panda(1e-3, 10.0);
   ASSERT_TRUE(run.finite);
   std::cout << "[ energy, RK4 1 kHz 10 s ] E0 = " << run.E0

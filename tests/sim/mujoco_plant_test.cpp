@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <limits>
 
+#include "common/sanitizer.hpp"
 #include "conga/dynamics/data.hpp"
 #include "conga/dynamics/external_wrench.hpp"
 #include "conga/dynamics/from_chain.hpp"
@@ -50,6 +51,7 @@ class GravityCompensation {
 };
 
 TEST(MujocoPlant, AGravityCompensatedHoldStaysWithinAMillimetreOverTenSeconds) {
+  CONGA_SKIP_UNDER_SANITIZERS("MujocoPlant.ThePlateSettlesInTheClosedFingersAndStaysThere");
   const auto rig = robots::dual_panda_rig<double>();
   MujocoPlantOptions options;
   options.scene.with_plate = false;

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "common/sanitizer.hpp"
 #include "conga/robots/dual_panda_rig.hpp"
 #include "conga/sim/plate_balance_run.hpp"
 #include "conga/sim/plate_grasp_configuration.hpp"
@@ -65,10 +66,12 @@ TEST(PlateBalanceRun, LiftsHoldsLevelAndRecoversFromAPush) {
 }
 
 TEST(PlateBalanceRun, ASoftGraspWorksToo) {
+  CONGA_SKIP_UNDER_SANITIZERS("PlateBalanceRun.LiftsHoldsLevelAndRecoversFromAPush");
   lift_hold_push(soft_grasp());
 }
 
 TEST(PlateBalanceRun, UndisturbedHoldKeepsTheRobotsStill) {
+  CONGA_SKIP_UNDER_SANITIZERS("PlateBalanceRun.LiftsHoldsLevelAndRecoversFromAPush");
   const auto rig = robots::dual_panda_rig();
   const sim::DualVector q0 = sim::plate_grasp_configuration(rig);
   sim::RigidPlatePlant plant({}, rig);
