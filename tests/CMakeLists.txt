@@ -95,7 +95,7 @@ endfunction()
 
 # CONGA_TEST_MODULES narrows the suite while one module is being worked on (default: all).
 set(CONGA_TEST_MODULES "all" CACHE STRING "Test folders to build (semicolon list, or all)")
-foreach(module algebra kinematics robots urdf dynamics cdts optim sim render testing examples quickstart
+foreach(module common algebra kinematics robots urdf dynamics cdts optim sim render testing examples quickstart
                umbrella)
   if(NOT CONGA_TEST_MODULES STREQUAL "all" AND NOT module IN_LIST CONGA_TEST_MODULES)
     continue()

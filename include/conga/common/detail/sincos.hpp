@@ -9,7 +9,7 @@
 /// subtraction recovered by Fast2Sum), Taylor polynomials on |r| ≤ π/4 to r^17 (sin) and r^18
 /// (cos), whose truncation (< 1e-19) is far below an ulp, and the quadrant chosen by selects, so
 /// that a loop over several angles vectorises. Within 2 ulp of the correctly rounded values
-/// (tests/kinematics/sincos_test.cpp, tests/dynamics/sin_cos_test.cpp).
+/// (tests/common/sincos_test.cpp).
 ///
 /// |x| > 1e5 and non-finite x go to std::sin/std::cos (NaN and ±∞ give NaN, as there). Other
 /// scalar types (ceres::Jet…) use their own sin and cos, found by argument-dependent lookup.
