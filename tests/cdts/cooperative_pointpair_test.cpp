@@ -81,6 +81,10 @@ TEST(CooperativePointpair, JacobianWrittenIntoBlocksEqualsThePointerForms) {
     cdts::MultivectorJacobian<double, masks::point, 6> J_x2;
     const Point<double> X1 = cdts::end_effector_point(a1, &J_x1);
     const Point<double> X2 = cdts::end_effector_point(a2, &J_x2);
+    test::expect_block_form_matches(X1, J_x1,
+                                    [&](auto&& out) { return cdts::end_effector_point(a1, out); });
+    test::expect_block_form_matches(X2, J_x2,
+                                    [&](auto&& out) { return cdts::end_effector_point(a2, out); });
     cdts::MultivectorJacobian<double, masks::point_pair, 13> J_from_points;
     const PointPair<double> P_from_points =
         cdts::cooperative_pointpair(X1, J_x1, X2, J_x2, &J_from_points);

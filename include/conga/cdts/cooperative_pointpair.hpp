@@ -35,6 +35,19 @@ Point<T> end_effector_point(const ArmKinematics<T, N>& arm,
   return sandwich_jacobian(arm.motor, arm.jacobian, origin<T>(), *J_x_q);
 }
 
+/// The same, writing J_x_q into an Eigen matrix or a block of one, 5 × N (conventions §3: sizes
+/// checked before anything is written). The sandwich's Jacobian kernel needs an exact matrix, so
+/// this form computes into one and copies it (5 × N coefficients): bit for bit the pointer form.
+template <class T, int N, class DerivedJ>
+Point<T> end_effector_point(const ArmKinematics<T, N>& arm,
+                            const Eigen::MatrixBase<DerivedJ>& J_x_q) {
+  auto J = detail::output_jacobian<T, 5, N>(J_x_q, arm.joints(), "end_effector_point");
+  MultivectorJacobian<T, masks::point, N> J_exact;
+  const Point<T> X = end_effector_point(arm, &J_exact);
+  J = J_exact;
+  return X;
+}
+
 namespace detail {
 
 /// The Jacobian forms' body (eq. 13–14) into a 10 × (N1 + N2) matrix or view.
