@@ -88,7 +88,7 @@ Line<double> end_effector_z_axis();
 Configuration tilted_start();
 
 /// Solver settings of experiment C: the defaults (SQP mode, λ₀ = 1e-4) with a budget of 300
-/// iterations instead of 100 (eq. 24 takes ≈ 80: its path passes a near-stationary point of a
+/// iterations instead of 100 (eq. 24 takes ≈ 70: its path passes a near-stationary point of a
 /// farther solution branch, cost ≈ 1.9, before it reaches the nearest one, cost 0.784). The
 /// augmented-Lagrangian mode needed λ₀ = 1 here (with undamped first steps it ended on the
 /// farther branch) and 90 iterations.

@@ -32,8 +32,13 @@ TEST(SqpOnTheExperiments, ReachPointConvergesInAtMostFifteenIterations) {
     const examples::ReachPointRun run = examples::solve_reach_point(
         dual_arm(), examples::home_configuration(), target, SolverBackend::lm, optim::Options{});
     EXPECT_TRUE(run.claim_holds()) << run.summary.brief_report();
-    EXPECT_LE(run.summary.iterations, 15) << run.summary.brief_report();  // measured 11 and 13
-    EXPECT_LE(run.summary.gradient_norm, 1e-8) << run.summary.brief_report();
+    EXPECT_LE(run.summary.iterations, 15) << run.summary.brief_report();  // measured 12 and 14
+    // A converged solve is a KKT point: the cost-change stop asks for the least-squares
+    // Lagrangian gradient. Before it did, both runs stopped one step early, at ‖∇L‖ ≈ 2e-10
+    // with the other arm moved by 1.3e-10 rad (now 2e-12 / 2e-11 and 2e-13 / 5e-12 rad).
+    EXPECT_LE(run.summary.gradient_norm, optim::Options{}.gradient_tolerance)
+        << run.summary.brief_report();
+    EXPECT_LE(run.other_arm_motion, 2e-11) << run.summary.brief_report();
   }
 }
 
@@ -53,11 +58,16 @@ TEST(SqpOnTheExperiments, AlignAxesConvergesWithTheDefaultDamping) {
       dual_arm(), examples::home_configuration(), SolverBackend::lm, optim::Options{});
   EXPECT_TRUE(eq24.claim_holds()) << eq24.summary.brief_report();
   EXPECT_NEAR(eq24.summary.final_cost, 0.7844232677, 1e-9);
-  EXPECT_LE(eq24.summary.iterations, 95) << eq24.summary.brief_report();  // measured 80
+  EXPECT_LE(eq24.summary.iterations, 95) << eq24.summary.brief_report();  // measured 71
+  // At a KKT point, not one step before it (then 5e-14 rad and 3e-14 m; now 4e-16 and 2e-16).
+  EXPECT_LE(eq24.summary.gradient_norm, optim::Options{}.gradient_tolerance);
+  EXPECT_LE(eq24.angle, 1e-14) << eq24.summary.brief_report();
+  EXPECT_LE(eq24.distance, 1e-14) << eq24.summary.brief_report();
   const examples::AlignAxesRun eq25 = examples::solve_level_absolute_z(
       dual_arm(), examples::tilted_start(), SolverBackend::lm, optim::Options{});
   EXPECT_TRUE(eq25.claim_holds()) << eq25.summary.brief_report();
-  EXPECT_LE(eq25.summary.iterations, 12) << eq25.summary.brief_report();  // measured 8
+  EXPECT_LE(eq25.summary.iterations, 12) << eq25.summary.brief_report();  // measured 9
+  EXPECT_LE(eq25.summary.gradient_norm, optim::Options{}.gradient_tolerance);
 }
 
 TEST(AugmentedLagrangianOnTheExperiments, StillMeetsEveryClaim) {

@@ -491,6 +491,57 @@ TEST(Solver, MinimalJointChangeReachIsTightAndKkt) {
     const Eigen::Vector3d tangent = A.fullPivLu().kernel().col(0).normalized();
     EXPECT_LE(std::abs(tangent.dot(q - q0)), 1e-8) << target.transpose();
     EXPECT_LE(s.iterations, 40);
+    // SQP (the default) converges only at a KKT point: before the cost-change stop asked for
+    // the Lagrangian gradient, the second target ended "converged" with ‖∇L‖ = 5·10⁻⁹.
+    EXPECT_LE(s.gradient_norm, Options{}.gradient_tolerance) << s.brief_report();
+  }
+}
+
+/// The reach_point constraint in miniature: c = (x₁ − t)·|x₂ − t| vanishes when arm 1 reaches t
+/// (or arm 2 does), and near arm 1's solution ∂c/∂q₂ = O(‖c‖), the degeneracy of
+/// (X_t ∧ X1 ∧ X2)/d (docs/math/solvers.md §4). With min ½‖q − q₀‖², arm 2's joints are the
+/// Lagrangian gradient's own components there, so arm 2 stays exactly where it was at the
+/// solution, and its motion measures how far from it the solve stopped. Before the SQP mode's
+/// cost-change and step-size stops asked for the least-squares Lagrangian gradient (≤
+/// gradient_tolerance), they counted as converged whenever λ ≤ 1: (0.6, −1.1) and (0.3, 0.2)
+/// stopped one step early (arm 2 moved 7·10⁻⁹ and 3.5·10⁻¹⁰ rad, ‖∇L‖ 7·10⁻⁹ and 3·10⁻¹⁰), and
+/// (0.9, −0.2) ended "converged" on a vanishing step with ‖∇L‖ = 0.22, no solution at all.
+TEST(Solver, SqpConvergesOnlyAtAKktPointOnADegenerateConstraint) {
+  const PlanarArm<3> arm1{{0.7, 0.5, 0.3}, {0.0, -0.5}};
+  const PlanarArm<3> arm2{{0.7, 0.5, 0.3}, {0.0, 0.5}};
+  Vector<6> q0;
+  q0 << 0.3, 0.6, -0.4, -0.3, -0.6, 0.4;
+  struct Case {
+    Eigen::Vector2d target;
+    bool solved;  // whether the solve finds a solution from q0 (the first two: it does not)
+  };
+  for (const Case& task : {Case{{0.9, -0.2}, false}, Case{{1.0, -0.6}, false},
+                           Case{{0.6, -1.1}, true}, Case{{0.3, 0.2}, true}}) {
+    const Eigen::Vector2d t = task.target;
+    Problem<6> problem;
+    problem.add_residual(6, test::displacement_term<6>(q0));
+    problem.add_constraint(2, [&arm1, &arm2, t](const Vector<6>& q, ValueRef c, JacobianRef<6>* J) {
+      Eigen::Matrix<double, 2, 3> J1, J2;
+      const Eigen::Vector2d e1 = arm1.end_point(q.head<3>(), &J1) - t;
+      const Eigen::Vector2d e2 = arm2.end_point(q.tail<3>(), &J2) - t;
+      const double d2 = e2.norm();
+      c = e1 * d2;
+      if (J != nullptr) {
+        J->leftCols<3>() = d2 * J1;
+        J->rightCols<3>() = e1 * (e2.transpose() * J2) / d2;
+      }
+    });
+    SCOPED_TRACE(testing::Message() << "target " << t.transpose());
+    Vector<6> q = q0;
+    const Summary s = solve(problem, q);
+    if (s.status == Status::converged) {
+      EXPECT_LE(s.gradient_norm, Options{}.gradient_tolerance) << s.brief_report();
+      EXPECT_LE(s.constraint_violation, Options{}.constraint_tolerance) << s.brief_report();
+    }
+    if (task.solved) {
+      EXPECT_EQ(s.status, Status::converged) << s.brief_report();
+      EXPECT_LE((q - q0).tail<3>().lpNorm<Eigen::Infinity>(), 1e-10) << s.brief_report();
+    }
   }
 }
 

@@ -57,6 +57,11 @@ class Solver {
   /// refused, and that point is no KKT point. ≈ √ε, the resolution of a least-squares gradient.
   static constexpr double kStationarity = 1e-8;
   static constexpr double kUndampedDamping = 1.0;
+  /// SQP mode: a cost-change or step-size stop is `converged` only when the Lagrangian gradient
+  /// with the least-squares multipliers, ‖q − Π(q − ∇f − Aᵀŷ)‖∞, is at most gradient_tolerance
+  /// or, for a large ∇f, this fraction of ‖∇f‖∞: at a KKT point ∇f and Aᵀŷ cancel, and their
+  /// sum keeps no more than about 12 of its 16 digits (docs/math/solvers.md §6).
+  static constexpr double kGradientResolution = 1e-12;
 
   using VectorType = Vector<N>;
   using MatrixType = Eigen::Matrix<double, N, N>;
@@ -345,8 +350,9 @@ class Solver {
     summary.message = message;
   }
 
-  /// SQP mode: least-squares multipliers and ∇L at the current point (for the report).
-  void least_squares_multipliers();
+  /// SQP mode: least-squares multipliers ŷ into multipliers_ and ∇L = ∇f + Aᵀŷ into
+  /// lagrangian_gradient_ at the current point; returns ‖q − Π(q − ∇L)‖∞.
+  double least_squares_multipliers();
   /// Summary::dominant_term / dominant_value at the current point (a solve that did not converge).
   void name_dominant_term(const Problem<N>& problem, double violation, Summary& summary) const;
 
@@ -355,7 +361,8 @@ class Solver {
   const VectorType* upper_ = nullptr;
   Point current_, trial_;
   MatrixType JtJ_, AtA_, S_, model_, system_, normal_;
-  VectorType grad_f_, grad_, rhs_, step_, fixed_step_, work_, secant_, bs_, damping_;
+  VectorType grad_f_, grad_, rhs_, step_, fixed_step_, work_, secant_, bs_, damping_,
+      lagrangian_gradient_;
   Eigen::Matrix<bool, N, 1> held_;
   Eigen::VectorXd y_, force_, multipliers_;
   double rho_ = 0.0;
@@ -384,8 +391,8 @@ void Solver<N>::solve(const Problem<N>& problem, VectorType& q, Summary& summary
   current_.resize(n, mr, mc);
   trial_.resize(n, mr, mc);
   for (MatrixType* m : {&JtJ_, &AtA_, &S_, &model_, &system_, &normal_}) m->resize(n, n);
-  for (VectorType* v :
-       {&grad_f_, &grad_, &rhs_, &step_, &fixed_step_, &work_, &secant_, &bs_, &damping_})
+  for (VectorType* v : {&grad_f_, &grad_, &rhs_, &step_, &fixed_step_, &work_, &secant_, &bs_,
+                        &damping_, &lagrangian_gradient_})
     v->resize(n);
   held_.resize(n);
   y_.resize(mc);
@@ -500,7 +507,38 @@ void Solver<N>::solve(const Problem<N>& problem, VectorType& q, Summary& summary
   // constraint tolerance leaves that much of the gradient unresolved (kStationarity).
   const double start_stationarity = std::max(
       o.gradient_tolerance, kStationarity * std::max(1.0, projected_norm(current_.q, grad_)));
-  const auto stop_on_small_change = [&](std::string_view which, std::string_view not_stationary) {
+  // SQP mode judges those stops by the Lagrangian gradient with the least-squares multipliers
+  // instead (docs/math/solvers.md §6): ∇φ there carries ρc with ρ up to 10⁶–10⁸, so "λ small"
+  // or "∇φ below ρ‖Aᵀc‖" let reach_point stop on the cost change one step early, with
+  // ‖∇L‖ = 2·10⁻¹⁰ and the other arm moved by 1.3·10⁻¹⁰ rad (one more step: 2·10⁻¹³ rad).
+  // A cost change that vanishes away from such a point does not stop the solve: the step that
+  // removed that last 2·10⁻¹⁰ of ∇L changed φ ≈ 0.4 by 10⁻¹⁵, below function_tolerance — near
+  // the end the gradient resolves the progress, the cost no longer does.
+  // `optimality` is that gradient once the constraints are met (∞ before: no stop test applies).
+  const bool least_squares_optimality = mc > 0 && stabilised;
+  const auto measure_optimality = [&] {
+    if (!least_squares_optimality) return 0.0;
+    if (violation > o.constraint_tolerance) return std::numeric_limits<double>::infinity();
+    return least_squares_multipliers();
+  };
+  double optimality = measure_optimality();
+  // Returns whether the solve ends (status and message set); in SQP mode a cost change far from
+  // a KKT point (`keep_going_if_not_stationary`) does not end it.
+  const auto stop_on_small_change = [&](std::string_view which, std::string_view not_stationary,
+                                        bool keep_going_if_not_stationary = false) {
+    if (least_squares_optimality) {
+      const double allowed = std::max(
+          o.gradient_tolerance, kGradientResolution * grad_f_.template lpNorm<Eigen::Infinity>());
+      if (optimality <= allowed) {
+        status = Status::converged;
+        message = which;
+        return true;
+      }
+      if (keep_going_if_not_stationary) return false;
+      status = Status::stalled;
+      message = not_stationary;
+      return true;
+    }
     double allowed = start_stationarity;
     if (mc > 0) {
       work_.noalias() = current_.A.transpose() * current_.c;
@@ -513,6 +551,7 @@ void Solver<N>::solve(const Problem<N>& problem, VectorType& q, Summary& summary
       status = Status::stalled;
       message = not_stationary;
     }
+    return true;
   };
   const auto stop_on_small_step = [&] {
     stop_on_small_change("step size", "step size vanished with a large projected gradient");
@@ -627,11 +666,13 @@ void Solver<N>::solve(const Problem<N>& problem, VectorType& q, Summary& summary
         break;
       }
     }
+    optimality = measure_optimality();
     record();
     if (violation <= o.constraint_tolerance) {
       if (std::max(predicted, std::abs(decrease)) <= o.function_tolerance * std::abs(phi_before)) {
-        stop_on_small_change("cost change", "cost change vanished with a large projected gradient");
-        break;
+        if (stop_on_small_change("cost change",
+                                 "cost change vanished with a large projected gradient", true))
+          break;
       }
       if (small_step(step_norm)) {
         stop_on_small_step();
@@ -650,9 +691,8 @@ void Solver<N>::solve(const Problem<N>& problem, VectorType& q, Summary& summary
   for (int i = 0; i < n; ++i) summary.active_bounds += is_held(i, grad_[i]) ? 1 : 0;
   if (mc > 0 && stabilised) {
     // The least-squares multipliers and their Lagrangian gradient (see
-    // least_squares_multipliers); the stopping tests above judged the same point by ∇φ.
-    least_squares_multipliers();
-    summary.gradient_norm = projected_norm(current_.q, grad_);
+    // least_squares_multipliers), the measure the cost-change and step-size stops judged.
+    summary.gradient_norm = least_squares_multipliers();
   }
   if (mc > 0) {
     if (!stabilised) multipliers_ = y_ + rho_ * current_.c;
@@ -700,13 +740,14 @@ void Solver<N>::name_dominant_term(const Problem<N>& problem,
 }
 
 /// Least-squares multipliers at the current point, ŷ = argmin ‖(∇f + Aᵀŷ)_F‖₂ over the free
-/// variables F, into multipliers_, and ∇L = ∇f + Aᵀŷ into grad_ (F judged with the grad_ on
-/// entry). The SQP mode reports these: its iterate's ∇φ carries ρc, which at ρ ≈ 10⁸ and
-/// ‖c‖ ≈ 10⁻¹⁵ is rounding, not a gradient. (A_F A_Fᵀ + εI)ŷ = −A_F ∇f_F is solved with two
-/// steps of iterative refinement, so that ε (which keeps a rank-deficient A_F factorable) leaves
-/// ∇L accurate to rounding along every direction A_F resolves.
+/// variables F, into multipliers_, and ∇L = ∇f + Aᵀŷ into lagrangian_gradient_ (F judged with
+/// ∇φ, grad_); returns ‖q − Π(q − ∇L)‖∞. The SQP mode stops on and reports these: its
+/// iterate's ∇φ carries ρc, which at ρ ≈ 10⁸ and ‖c‖ ≈ 10⁻¹⁵ is rounding, not a gradient. (A_F A_Fᵀ
+/// + εI)ŷ = −A_F ∇f_F is solved with two steps of iterative refinement, so that ε (which keeps a
+/// rank-deficient A_F factorable) leaves ∇L accurate to rounding along every direction A_F
+/// resolves.
 template <int N>
-void Solver<N>::least_squares_multipliers() {
+double Solver<N>::least_squares_multipliers() {
   const Eigen::Index n = current_.q.size();
   const Eigen::Index m = current_.c.size();
   for (Eigen::Index i = 0; i < n; ++i) held_[i] = is_held(i, grad_[i]);
@@ -721,15 +762,16 @@ void Solver<N>::least_squares_multipliers() {
     }
   }
   multipliers_.setZero();
-  grad_ = grad_f_;
+  lagrangian_gradient_ = grad_f_;
   const double scale = small_gram_.diagonal().maxCoeff();
-  if (!(scale > 0.0)) return;
+  if (!(scale > 0.0)) return projected_norm(current_.q, lagrangian_gradient_);
   // Keep G = A_F A_Fᵀ in the strict upper triangle and small_work_ (diagonal) for the residuals.
   for (Eigen::Index j = 0; j < m; ++j)
     for (Eigen::Index i = j + 1; i < m; ++i) small_gram_(j, i) = small_gram_(i, j);
   small_work_ = small_gram_.diagonal();
   for (Eigen::Index i = 0; i < m; ++i) small_gram_(i, i) += 1e-12 * scale;
-  if (!conga::detail::cholesky_in_place(small_gram_)) return;
+  if (!conga::detail::cholesky_in_place(small_gram_))
+    return projected_norm(current_.q, lagrangian_gradient_);
   small_rhs_ = small_b_;
   conga::detail::cholesky_solve_in_place(small_gram_, small_rhs_);
   multipliers_ = small_rhs_;
@@ -750,7 +792,8 @@ void Solver<N>::least_squares_multipliers() {
     conga::detail::cholesky_solve_in_place(normal_, work_);
     multipliers_.noalias() = current_.A * work_;
   }
-  grad_.noalias() += current_.A.transpose() * multipliers_;
+  lagrangian_gradient_.noalias() += current_.A.transpose() * multipliers_;
+  return projected_norm(current_.q, lagrangian_gradient_);
 }
 
 /// One-call convenience: `Solver<N>(options).solve(problem, q)`.
