@@ -198,7 +198,8 @@ TEST(DualArmWorkspace, ArmKinematicsAreTheChainsEndEffectorAndJacobian) {
 // Issue 15: motor_jacobian(Motion::arm1|arm2) is the matrix the chain computes arm k's Jacobian
 // into (no padded copy): arm k's columns are bit for bit the chain's own Jacobian and the other
 // arm's columns exactly +0, whichever quantity asked for the arms' FK first, over several
-// configurations; a NaN in arm 1's q reaches arm 1's columns only.
+// configurations; a NaN in arm 1's q reaches arm 1's columns only (as NaNs: their sign and
+// payload may differ between the workspace's compiled chain call and this one).
 template <class System>
 void expect_arm_jacobians_in_their_own_columns(const System& system, std::mt19937& rng) {
   cdts::DualArmWorkspace<double, System::Chain1::joints_at_compile_time,
@@ -217,7 +218,7 @@ void expect_arm_jacobians_in_their_own_columns(const System& system, std::mt1993
     const Motor<double> M2 = system.arm2().end_effector(q.tail(n2), &J2);
     const auto& padded1 = ws.motor_jacobian(cdts::Motion::arm1);
     const auto& padded2 = ws.motor_jacobian(cdts::Motion::arm2);
-    EXPECT_TRUE(test::same_bits(padded1.leftCols(n1), J1)) << trial;
+    EXPECT_TRUE(test::same_bits_or_both_nan(padded1.leftCols(n1), J1)) << trial;
     EXPECT_TRUE(test::same_bits(padded2.rightCols(n2), J2)) << trial;
     EXPECT_TRUE(test::same_bits(padded1.rightCols(n2), zero2)) << trial;
     EXPECT_TRUE(test::same_bits(padded2.leftCols(n1), zero1)) << trial;
@@ -227,7 +228,7 @@ void expect_arm_jacobians_in_their_own_columns(const System& system, std::mt1993
       EXPECT_EQ(std::bit_cast<std::uint64_t>(ws.motor(cdts::Motion::arm2)[k]),
                 std::bit_cast<std::uint64_t>(M2[k]));
     }
-    EXPECT_TRUE(test::same_bits(ws.arm1_kinematics().jacobian, J1)) << trial;
+    EXPECT_TRUE(test::same_bits_or_both_nan(ws.arm1_kinematics().jacobian, J1)) << trial;
     EXPECT_TRUE(test::same_bits(ws.arm2_kinematics().jacobian, J2)) << trial;
   }
   // White box: the stacked matrix is where the chain writes. After a new configuration, a

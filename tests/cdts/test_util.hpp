@@ -163,6 +163,25 @@ inline bool same_bits(const Eigen::MatrixBase<A>& a, const Eigen::MatrixBase<B>&
   return true;
 }
 
+/// same_bits, except that two NaNs match whatever their sign and payload: which NaN an operation
+/// returns depends on which NaN operand the hardware propagates, so two compilations of the same
+/// code (inlined here, precompiled in conga::precompiled there) may order the operands
+/// differently. A NaN against a number is still a difference.
+template <class A, class B>
+inline bool same_bits_or_both_nan(const Eigen::MatrixBase<A>& a, const Eigen::MatrixBase<B>& b) {
+  if (a.rows() != b.rows() || a.cols() != b.cols()) return false;
+  for (Eigen::Index j = 0; j < a.cols(); ++j)
+    for (Eigen::Index i = 0; i < a.rows(); ++i) {
+      const double x = double(a(i, j)), y = double(b(i, j));
+      if (std::isnan(x) || std::isnan(y)) {
+        if (!(std::isnan(x) && std::isnan(y))) return false;
+      } else if (std::bit_cast<std::uint64_t>(x) != std::bit_cast<std::uint64_t>(y)) {
+        return false;
+      }
+    }
+  return true;
+}
+
 /// Issue 15 (conventions §3): the block form of a Jacobian call, `call(J)` with J any Eigen
 /// matrix or block, gives the pointer form's value and Jacobian bit for bit — in a matrix of the
 /// exact type, in a fixed-size and in a run-time sized block of a bigger matrix at an unaligned
