@@ -1,5 +1,5 @@
 # conga::precompiled — the common instantiations of conga's templates, compiled once (issue 13):
-# the non-template members of Chain<double, 7 | 6 | Dynamic> and the built-in Panda, the solver for 6, 7, 12, 13, 14 and a run-time number of variables, the iLQR solver of eq. 26
+# the built-in Panda, the solver for 6, 7, 12, 13, 14 and a run-time number of variables, the iLQR solver of eq. 26
 # for two 7-joint arms and run-time sizes, and the CDTS workspace of
 # 7 + 7, 6 + 6 and 7 + 6 arms. A target that links conga::precompiled gets CONGA_PRECOMPILED
 # defined, under which the headers declare these instantiations `extern template`, so its

@@ -321,14 +321,3 @@ class Chain {
 }  // namespace conga
 
 #include "conga/kinematics/detail/chain_impl.hpp"
-
-#if defined(CONGA_PRECOMPILED)
-namespace conga {
-// The chains of conga's robots and of chains loaded from URDF: their construction, names,
-// limits and frames are compiled once in conga::precompiled (src/precompiled/chain.cpp). The
-// forward kinematics and Jacobians are member templates (on the type of q) and stay inline.
-extern template class Chain<double, 7>;
-extern template class Chain<double, 6>;
-extern template class Chain<double, Eigen::Dynamic>;
-}  // namespace conga
-#endif

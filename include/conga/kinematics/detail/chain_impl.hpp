@@ -543,10 +543,8 @@ typename Chain<T, N>::Motors Chain<T, N>::link_motors(const Eigen::MatrixBase<De
   return out;
 }
 
-// inline: small, and called from the frame_motor templates; out of line under the chains'
-// `extern template` (CONGA_PRECOMPILED), g++ 12 warned "used but never defined" for it.
 template <class T, int N>
-inline Motor<T> Chain<T, N>::frame_motor(const Motors& links, int index) const {
+Motor<T> Chain<T, N>::frame_motor(const Motors& links, int index) const {
   if (index < 0 || index >= static_cast<int>(frames_.size()))
     fail("frame_motor: no frame " + std::to_string(index));
   const FixedFrame<T>& f = frames_[static_cast<std::size_t>(index)];
