@@ -5,7 +5,7 @@
 # defined, under which the headers declare these instantiations `extern template`, so its
 # translation units do not compile them again. Other sizes and scalars (float, ceres::Jet) still
 # instantiate from the headers, as with conga::conga.
-add_library(conga_precompiled chain.cpp dual_arm.cpp ilqr.cpp solver.cpp)
+add_library(conga_precompiled dual_arm.cpp ilqr.cpp robots.cpp solver.cpp)
 add_library(conga::precompiled ALIAS conga_precompiled)
 set_target_properties(conga_precompiled PROPERTIES EXPORT_NAME precompiled
                                                    POSITION_INDEPENDENT_CODE ON)
