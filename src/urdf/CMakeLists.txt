@@ -13,6 +13,7 @@ set(CONGA_URDF_SOURCES
     ${CMAKE_CURRENT_SOURCE_DIR}/chain_description.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/console_capture.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/inertia.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/load_chain.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/load_chain_description.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/load_error.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/xml_precheck.cpp)

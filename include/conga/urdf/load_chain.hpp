@@ -121,4 +121,17 @@ template <class T = double, int N = Eigen::Dynamic>
   return to_chain<T, N>(load_chain_description_from_string(urdf_xml, options, source_name));
 }
 
+// The double chains of 6, 7 and a run-time number of joints are compiled once, in conga::urdf
+// (src/urdf/load_chain.cpp), which every user of this header links already: a translation unit
+// that loads one does not compile the chain's construction (about 1 s of g++) again. Other
+// scalars and sizes instantiate from the definitions above.
+#define CONGA_URDF_LOAD_CHAIN_INSTANTIATION(PREFIX, N)                                             \
+  PREFIX Chain<double, N> to_chain<double, N>(const ChainDescription&);                            \
+  PREFIX Chain<double, N> load_chain<double, N>(const std::filesystem::path&, const LoadOptions&); \
+  PREFIX Chain<double, N> load_chain_from_string<double, N>(std::string_view, const LoadOptions&,  \
+                                                            std::string_view);
+CONGA_URDF_LOAD_CHAIN_INSTANTIATION(extern template, Eigen::Dynamic)
+CONGA_URDF_LOAD_CHAIN_INSTANTIATION(extern template, 6)
+CONGA_URDF_LOAD_CHAIN_INSTANTIATION(extern template, 7)
+
 }  // namespace conga::urdf
