@@ -25,6 +25,11 @@
 // clang only reorder floating-point arithmetic under -ffast-math, which conga never uses, so the
 // portable kernel's rows are the single call's bits. The avx2_fma kernel differs from them only
 // by FMA contraction (a·b + c rounded once).
+//
+// `flatten` can inline only what this unit instantiates: with CONGA_PRECOMPILED the chain's
+// evaluations are declared `extern template` (kinematics/chain.hpp), so the kernels would call
+// conga::precompiled's portable copies instead. This unit therefore instantiates them itself.
+#undef CONGA_PRECOMPILED
 #include "batch_kernels.hpp"
 
 #include <algorithm>

@@ -321,3 +321,37 @@ class Chain {
 }  // namespace conga
 
 #include "conga/kinematics/detail/chain_impl.hpp"
+
+// The evaluations of a double chain of 6, 7 or a run-time number of joints at its own
+// Configuration type are compiled once, in conga::precompiled (src/precompiled/chain.cpp): a
+// translation unit that links it (CONGA_PRECOMPILED) does not compile forward kinematics and the
+// Jacobians again. Member by member, not `extern template class`: that would also make the
+// chain's construction and every other member external, which cost each including unit about
+// 1 s of g++ (the class's Eigen members are instantiated) and left a non-template member
+// undefined under g++ 12 (docs/benchmarks.md, compile time). Other argument types (blocks, maps)
+// and scalars instantiate from the definitions above. `link_motors` is left out: g++ 12 emits
+// its explicit instantiation as a local symbol (at -O0 not at all), so a declaration here would
+// leave it undefined (the same happened to `frame_motor(links, index)`); both take or return
+// `Motors`.
+#define CONGA_CHAIN_EVALUATION_INSTANTIATION(PREFIX, N)                                            \
+  PREFIX Motor<double> Chain<double, N>::end_effector(                                             \
+      const Eigen::MatrixBase<Chain<double, N>::Configuration>&, Chain<double, N>::MotorJacobian*) \
+      const;                                                                                       \
+  PREFIX Motor<double> Chain<double, N>::end_effector(                                             \
+      const Eigen::MatrixBase<Chain<double, N>::Configuration>&,                                   \
+      Chain<double, N>::GeometricJacobian*, JacobianFrame) const;                                  \
+  PREFIX Chain<double, N>::MotorJacobian Chain<double, N>::motor_jacobian(                         \
+      const Eigen::MatrixBase<Chain<double, N>::Configuration>&) const;                            \
+  PREFIX Chain<double, N>::GeometricJacobian Chain<double, N>::geometric_jacobian(                 \
+      const Eigen::MatrixBase<Chain<double, N>::Configuration>&, JacobianFrame) const;             \
+  PREFIX void Chain<double, N>::evaluate(                                                          \
+      const Eigen::MatrixBase<Chain<double, N>::Configuration>&, Chain<double, N>::Workspace&,     \
+      const KinematicsRequest&) const;
+
+#if defined(CONGA_PRECOMPILED)
+namespace conga {
+CONGA_CHAIN_EVALUATION_INSTANTIATION(extern template, 7)
+CONGA_CHAIN_EVALUATION_INSTANTIATION(extern template, 6)
+CONGA_CHAIN_EVALUATION_INSTANTIATION(extern template, Eigen::Dynamic)
+}  // namespace conga
+#endif
