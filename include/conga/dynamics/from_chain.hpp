@@ -60,4 +60,13 @@ template <class T, int N>
   return model;
 }
 
+#if defined(CONGA_PRECOMPILED)
+// Compiled once in conga::precompiled (src/precompiled/dynamics.cpp): the model's construction
+// (inertias, base and tool checks) is about 1 s of g++ in each unit that makes one.
+extern template Model<double, 7> model_from_chain<double, 7>(const Chain<double, 7>&);
+extern template Model<double, 6> model_from_chain<double, 6>(const Chain<double, 6>&);
+extern template Model<double, Eigen::Dynamic> model_from_chain<double, Eigen::Dynamic>(
+    const Chain<double, Eigen::Dynamic>&);
+#endif
+
 }  // namespace conga::dynamics
