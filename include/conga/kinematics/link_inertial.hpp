@@ -68,21 +68,34 @@ template <class T, class DerivedR, class DerivedP>
   using Mat3 = Eigen::Matrix<T, 3, 3>;
   detail::check_combine_argument<3, 3, T>(R_ab_in, "R_ab");
   detail::check_combine_argument<3, 1, T>(p_ab_in, "p_ab");
-  const Mat3 R_ab = R_ab_in;
-  const Vec3 p_ab = p_ab_in;
+  const Mat3 R = R_ab_in;
+  const Vec3 p = p_ab_in;
   const T mass = a.mass + b.mass;
   LinkInertial<T> out;
   out.mass = mass;
   if (!(detail::value_of(mass) > 0.0)) return out;
-  const Vec3 cb = R_ab * b.com + p_ab;
-  const Vec3 c = (a.mass * a.com + b.mass * cb) / mass;
+  // Written coefficient by coefficient: as Eigen expressions (a sum of four 3×3 products and
+  // outer products) this one function cost about 0.5 s of g++ in every unit that builds a chain.
+  Vec3 cb, c;
+  for (int i = 0; i < 3; ++i)
+    cb[i] = R(i, 0) * b.com[0] + R(i, 1) * b.com[1] + R(i, 2) * b.com[2] + p[i];
+  for (int i = 0; i < 3; ++i) c[i] = (a.mass * a.com[i] + b.mass * cb[i]) / mass;
+  Mat3 RI;  // R I_b
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      RI(i, j) = R(i, 0) * b.inertia(0, j) + R(i, 1) * b.inertia(1, j) + R(i, 2) * b.inertia(2, j);
   // Inertia of a point mass m at offset d about the origin: m (|d|² 1 − d dᵀ).
-  const auto shift = [](const T& m, const Vec3& d) -> Mat3 {
-    return m * (d.squaredNorm() * Mat3::Identity() - d * d.transpose());
-  };
+  const Vec3 da = a.com - c, db = cb - c;
+  const T da2 = da[0] * da[0] + da[1] * da[1] + da[2] * da[2];
+  const T db2 = db[0] * db[0] + db[1] * db[1] + db[2] * db[2];
   out.com = c;
-  out.inertia = a.inertia + shift(a.mass, a.com - c) + R_ab * b.inertia * R_ab.transpose() +
-                shift(b.mass, cb - c);
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      const T delta = i == j ? T(1) : T(0);
+      const T rotated = RI(i, 0) * R(j, 0) + RI(i, 1) * R(j, 1) + RI(i, 2) * R(j, 2);
+      out.inertia(i, j) = a.inertia(i, j) + a.mass * (delta * da2 - da[i] * da[j]) + rotated +
+                          b.mass * (delta * db2 - db[i] * db[j]);
+    }
   return out;
 }
 
