@@ -101,7 +101,8 @@ TEST(FromChain, ExternalWrenchAgreesWithTheChainsGeometricJacobian) {
 
 // docs/math/dynamics.md §2: joint i's motion axis as a spatial vector [ω; v₀] (angular; velocity
 // of the point at the base origin) is the bivector screw S_i = −½ (ω·(e23, e31, e12) + v₀·(e1∞,
-// e2∞, e3∞)) that the kinematics module computes. CRBA leaves these axes in data.
+// e2∞, e3∞)) that the kinematics module computes. Built here from the joint transforms in data:
+// base_T_i chained, u_i its rotation's third column (every Panda axis is z), v₀ = o_i × u_i.
 TEST(FromChain, JointAxesAreTheKinematicsScrewsTimesMinusTwo) {
   const auto chain = conga::robots::franka_panda<double>();
   const auto model = conga::dynamics::model_from_chain(chain);
@@ -113,11 +114,17 @@ TEST(FromChain, JointAxesAreTheKinematicsScrewsTimesMinusTwo) {
   for (int trial = 0; trial < 20; ++trial) {
     const Vec7 q = conga::test::random_panda_q(rng);
     chain.evaluate(q, kin, request);
-    mass_matrix(model, data, q);
+    update_joint_transforms(model, data, q);
+    Eigen::Matrix3d base_R = Eigen::Matrix3d::Identity();
+    Eigen::Vector3d base_p = Eigen::Vector3d::Zero();
     for (int i = 0; i < 7; ++i) {
       const auto k = static_cast<std::size_t>(i);
+      ASSERT_TRUE(model.joint_cache(i).axis_is_z) << i;
+      base_p += base_R * data.translation[k];
+      base_R = base_R * data.rotation[k];
+      const Eigen::Vector3d u = base_R.col(2);
       Eigen::Matrix<double, 6, 1> screw;
-      screw << data.base_axis_angular[k], data.base_axis_linear[k];
+      screw << u, base_p.cross(u);
       EXPECT_LT((-0.5 * screw - kin.joint_screws.col(i)).cwiseAbs().maxCoeff(), 1e-14) << i;
     }
   }

@@ -33,13 +33,11 @@ struct Data {
   PerBody<Vector3<T>, N> moment{};               ///< joint-transmitted moment about origin [N·m]
   PerBody<Vector3<T>, N> force{};                ///< joint-transmitted force [N]
 
-  // --- composite rigid body algorithm (base frame) -------------------------------------------
-  PerBody<Matrix3<T>, N> base_rotation{};     ///< base_R_i
-  PerBody<Vector3<T>, N> base_translation{};  ///< origin of body i in the base frame
-  PerBody<SpatialInertia<T>, N> composite{};  ///< inertia of bodies i..n−1 about the base origin
-  PerBody<Vector3<T>, N>
-      base_axis_angular{};                    ///< angular part of joint i's motion axis, base frame
-  PerBody<Vector3<T>, N> base_axis_linear{};  ///< linear part at the base origin, base frame
+  // --- composite rigid body algorithm (body frames) ------------------------------------------
+  PerBody<SpatialInertia<T>, N>
+      composite{};  ///< inertia of bodies i..n−1 about i's origin, i's axes
+  /// Row c: the wrench I^c_c S_c [n; f] of joint c, in the frame of the joint being processed.
+  Eigen::Matrix<T, N, 6> composite_force;
 
   // --- articulated body algorithm (body frames, angular-first 6×6) ---------------------------
   PerBody<Matrix6<T>, N> articulated_inertia{};
@@ -63,7 +61,8 @@ struct Data {
   JointVector<T, N> net_torque;
 
   explicit Data(const Model<T, N>& model)
-      : inverse_joint_inertia(model.dof()),
+      : composite_force(model.dof(), 6),
+        inverse_joint_inertia(model.dof()),
         joint_bias(model.dof()),
         tau(model.dof()),
         mass_matrix(model.dof(), model.dof()),
@@ -74,10 +73,9 @@ struct Data {
         dof_(model.dof()) {
     if constexpr (N == Eigen::Dynamic) {
       const auto n = static_cast<std::size_t>(model.dof());
-      for (auto* v : {&rotation, &base_rotation}) v->resize(n);
+      rotation.resize(n);
       for (auto* v : {&translation, &angular_velocity, &linear_velocity, &angular_acceleration,
-                      &linear_acceleration, &moment, &force, &base_translation, &base_axis_angular,
-                      &base_axis_linear})
+                      &linear_acceleration, &moment, &force})
         v->resize(n);
       composite.resize(n);
       articulated_inertia.resize(n);
@@ -87,6 +85,7 @@ struct Data {
     tau.setZero();
     qdd.setZero();
     net_torque.setZero();
+    composite_force.setZero();
     mass_matrix.setZero();
     mass_matrix_factor.setZero();
     mass_matrix_factor_inverse_diagonal.setZero();
