@@ -34,8 +34,7 @@ struct Data {
   PerBody<Vector3<T>, N> force{};                ///< joint-transmitted force [N]
 
   // --- composite rigid body algorithm (body frames) ------------------------------------------
-  PerBody<SpatialInertia<T>, N>
-      composite{};  ///< inertia of bodies i..n−1 about i's origin, i's axes
+  PerBody<SpatialInertia<T>, N> composite{};  ///< bodies i..n−1 about i's origin, i's axes
   /// Row c: the wrench I^c_c S_c [n; f] of joint c, in the frame of the joint being processed.
   Eigen::Matrix<T, N, 6> composite_force;
 
