@@ -211,8 +211,21 @@ class Solver {
   }
 
   /// Solves the damped system for the step into trial_.q / step_, with the active-set and
-  /// projection treatment of the bounds.
+  /// projection treatment of the bounds. With constraints, a system that does not factor is the
+  /// structured curvature S's doing (JᵀJ + ρAᵀA + λD′ is positive definite for λ > 0): BFGS
+  /// keeps JᵀJ + S positive definite only for the JᵀJ of the point where S was updated, and a
+  /// new JᵀJ or a scaled-down S can leave it indefinite. S is then dropped and the step solved
+  /// again; rejecting the step and raising λ until it factored instead cost reach_circle six
+  /// iterations, and as many more while λ came down again (docs/math/solvers.md §4).
   bool compute_step() {
+    if (compute_damped_step()) return true;
+    if (!constrained() || S_.isZero(0.0)) return false;
+    S_.setZero();
+    return compute_damped_step();
+  }
+
+  /// compute_step with the current K and λ; false if K + λD′ does not factor.
+  bool compute_damped_step() {
     const int n = static_cast<int>(current_.q.size());
     const Options& o = options_;
     // K = JᵀJ + S + ρAᵀA. Damping scaling D′ = diag(JᵀJ + S) (clamped, and at least
