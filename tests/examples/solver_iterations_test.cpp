@@ -47,7 +47,9 @@ TEST(SqpOnTheExperiments, ReachCircleConvergesWithDefaultOptions) {
       examples::solve_reach_circle(dual_arm(), examples::home_configuration(),
                                    examples::CircleTask{}, SolverBackend::lm, optim::Options{});
   EXPECT_TRUE(e.claims_hold()) << e.summary.brief_report();
-  EXPECT_LE(e.summary.iterations, 30) << e.summary.brief_report();  // measured 23 (AL: 60)
+  // Measured 8 (AL: 24); 23 (AL: 60) before the step dropped the structured curvature S where
+  // K + λD′ did not factor, instead of rejecting six steps and raising λ to 8 (issue 16).
+  EXPECT_LE(e.summary.iterations, 11) << e.summary.brief_report();
   EXPECT_LE(e.summary.gradient_norm, 1e-8) << e.summary.brief_report();
 }
 
