@@ -216,7 +216,7 @@ class Solver {
   /// keeps JᵀJ + S positive definite only for the JᵀJ of the point where S was updated, and a
   /// new JᵀJ or a scaled-down S can leave it indefinite. S is then dropped and the step solved
   /// again; rejecting the step and raising λ until it factored instead cost reach_circle six
-  /// iterations, and as many more while λ came down again (docs/math/solvers.md §4).
+  /// iterations, and five more while λ came down again (docs/math/solvers.md §4).
   bool compute_step() {
     if (compute_damped_step()) return true;
     if (!constrained() || S_.isZero(0.0)) return false;
