@@ -38,27 +38,30 @@ using PerBody = PerJoint<X, N>;
 namespace detail {
 /// a × b written out: Eigen's cross() is fine for double but this keeps Jet code lean.
 template <class T>
-inline Vector3<T> cross(const Vector3<T>& a, const Vector3<T>& b) {
+[[gnu::always_inline]] inline Vector3<T> cross(const Vector3<T>& a, const Vector3<T>& b) {
   return Vector3<T>(a.y() * b.z() - a.z() * b.y(), a.z() * b.x() - a.x() * b.z(),
                     a.x() * b.y() - a.y() * b.x());
 }
 /// R v, R^T v and A B written out. Eigen vectorises 3×3 products with 2-wide packets plus a
 /// scalar tail and a shuffle per column; on the dynamics hot paths the plain scalar form compiles
-/// to about half the instructions.
+/// to about half the instructions. Always inlined: g++'s inliner otherwise leaves some of these
+/// calls out of line in a large unit (in the benchmark that also builds the CRBA, the RNEA's
+/// nonlinear-effects sweep took 471 instead of 351 ns).
 template <class T>
-inline Vector3<T> rotate(const Matrix3<T>& R, const Vector3<T>& v) {
+[[gnu::always_inline]] inline Vector3<T> rotate(const Matrix3<T>& R, const Vector3<T>& v) {
   return Vector3<T>(R(0, 0) * v[0] + R(0, 1) * v[1] + R(0, 2) * v[2],
                     R(1, 0) * v[0] + R(1, 1) * v[1] + R(1, 2) * v[2],
                     R(2, 0) * v[0] + R(2, 1) * v[1] + R(2, 2) * v[2]);
 }
 template <class T>
-inline Vector3<T> rotate_transpose(const Matrix3<T>& R, const Vector3<T>& v) {
+[[gnu::always_inline]] inline Vector3<T> rotate_transpose(const Matrix3<T>& R,
+                                                          const Vector3<T>& v) {
   return Vector3<T>(R(0, 0) * v[0] + R(1, 0) * v[1] + R(2, 0) * v[2],
                     R(0, 1) * v[0] + R(1, 1) * v[1] + R(2, 1) * v[2],
                     R(0, 2) * v[0] + R(1, 2) * v[1] + R(2, 2) * v[2]);
 }
 template <class T>
-inline Matrix3<T> multiply(const Matrix3<T>& A, const Matrix3<T>& B) {
+[[gnu::always_inline]] inline Matrix3<T> multiply(const Matrix3<T>& A, const Matrix3<T>& B) {
   Matrix3<T> C;
   for (int c = 0; c < 3; ++c)
     for (int r = 0; r < 3; ++r) C(r, c) = A(r, 0) * B(0, c) + A(r, 1) * B(1, c) + A(r, 2) * B(2, c);
