@@ -177,8 +177,11 @@ inline const JointVector<T, N>& rnea(const Model<T, N>& model,
   detail::check_input(model, qd, "qd");
   detail::check_input(model, qdd, "qdd");
   detail::check_wrench(external_wrench);
-  return detail::rnea_sweep<true, true>(model, data, q.derived(), &qd.derived(), &qdd.derived(),
-                                        external_wrench);
+  // The transforms first, the sines and cosines of all joints in one vectorised loop, then the
+  // sweep: 349 → 250 ns for the Panda (docs/benchmarks.md, dynamics, 2026-12-24).
+  detail::joint_transforms_unchecked(model, data, q.derived());
+  return detail::rnea_sweep<true, true, true>(model, data, q.derived(), &qd.derived(),
+                                              &qdd.derived(), external_wrench);
 }
 
 /// rnea without exceptions, for the control path: data.tau holds τ when the result is
@@ -198,8 +201,9 @@ template <class T, int N, class Dq, class Dqd, class Dqdd>
     data.tau.setZero();
     return s;
   }
-  detail::rnea_sweep<true, true>(model, data, q.derived(), &qd.derived(), &qdd.derived(),
-                                 external_wrench);
+  detail::joint_transforms_unchecked(model, data, q.derived());  // as in rnea
+  detail::rnea_sweep<true, true, true>(model, data, q.derived(), &qd.derived(), &qdd.derived(),
+                                       external_wrench);
   return Status::ok;
 }
 
@@ -242,8 +246,9 @@ inline const JointVector<T, N>& nonlinear_effects(
   detail::check_input(model, q, "q");
   detail::check_input(model, qd, "qd");
   detail::check_wrench(external_wrench);
-  return detail::rnea_sweep<true, false>(model, data, q.derived(), &qd.derived(),
-                                         detail::no_joint_vector<T, N>(), external_wrench);
+  detail::joint_transforms_unchecked(model, data, q.derived());  // as in rnea
+  return detail::rnea_sweep<true, false, true>(model, data, q.derived(), &qd.derived(),
+                                               detail::no_joint_vector<T, N>(), external_wrench);
 }
 
 /// nonlinear_effects without exceptions: data.tau holds the result on Status::ok, zeros otherwise.
@@ -261,8 +266,9 @@ template <class T, int N, class Dq, class Dqd>
     data.tau.setZero();
     return s;
   }
-  detail::rnea_sweep<true, false>(model, data, q.derived(), &qd.derived(),
-                                  detail::no_joint_vector<T, N>(), external_wrench);
+  detail::joint_transforms_unchecked(model, data, q.derived());  // as in rnea
+  detail::rnea_sweep<true, false, true>(model, data, q.derived(), &qd.derived(),
+                                        detail::no_joint_vector<T, N>(), external_wrench);
   return Status::ok;
 }
 
