@@ -1,6 +1,7 @@
 // The instantiations include/conga/kinematics/chain.hpp declares `extern template` when
 // CONGA_PRECOMPILED is defined: a double chain of 7, 6 or a run-time number of joints evaluated
-// at its Configuration type (forward kinematics, both Jacobians, link motors, evaluate).
+// at its Configuration type (forward kinematics, both Jacobians, evaluate; not link_motors, see
+// chain.hpp).
 #include "conga/kinematics/chain.hpp"
 
 namespace conga {
