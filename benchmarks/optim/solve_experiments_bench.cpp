@@ -29,6 +29,7 @@ const System& dual_arm() {
 
 void report(benchmark::State& state, const optim::Summary& summary) {
   state.counters["iterations"] = summary.iterations;
+  state.counters["evaluations"] = summary.evaluations;
   state.counters["final_cost"] = summary.final_cost;
   state.counters["converged"] = summary.status == optim::Status::converged ? 1 : 0;
 }
@@ -86,6 +87,34 @@ void BM_ReachPoint_OursAugmentedLagrangian(benchmark::State& state) {
 void BM_ReachPlaneCooperative_Ours(benchmark::State& state) {
   solve_ours(state, reach_plane_cooperative(), reach_plane_options());
 }
+// One evaluation of every term with its Jacobian at the start point: what each solve pays per
+// trial point, the rest being the solver's own linear algebra. Two configurations alternate, so
+// that the workspace's cache of the last configuration does not answer.
+template <class MakeProblem>
+void evaluate_terms(benchmark::State& state, MakeProblem make_problem) {
+  const Configuration q0 = home_configuration();
+  const Configuration q1 = q0 + Configuration::Constant(1e-3);
+  const Problem problem = make_problem();
+  bool first = true;
+  Eigen::VectorXd r(problem.num_residual_rows()), c(problem.num_constraint_rows());
+  optim::StackedJacobian<14> J(r.size(), 14), A(c.size(), 14);
+  for (auto _ : state) {
+    const Configuration& q = first ? q0 : q1;
+    first = !first;
+    problem.evaluate_residuals(q, r, &J);
+    if (c.size() > 0) problem.evaluate_constraints(q, c, &A);
+    benchmark::DoNotOptimize(J.data());
+    benchmark::DoNotOptimize(A.data());
+  }
+}
+void BM_ReachPoint_Evaluate(benchmark::State& state) {
+  evaluate_terms(state, reach_point());
+}
+void BM_ReachPlaneCooperative_Evaluate(benchmark::State& state) {
+  evaluate_terms(state, reach_plane_cooperative());
+}
+BENCHMARK(BM_ReachPoint_Evaluate)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ReachPlaneCooperative_Evaluate)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ReachPoint_Ours)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ReachPoint_OursAugmentedLagrangian)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ReachPlaneCooperative_Ours)->Unit(benchmark::kMicrosecond);
