@@ -86,7 +86,10 @@ class SeparatedReachingResidual {
   [[nodiscard]] static constexpr int rows() { return 10; }
 
   bool operator()(const Configuration& q, optim::ValueRef r, optim::JacobianRef<14>* J_r_q) const {
-    if (!reach_(q, r, J_r_q)) return false;  // sets this thread's workspace to q
+    // The Jacobian is formed in a fixed-size matrix and stored once: on the solver's block (run-
+    // time rows and stride) each of the three passes over it ran coefficient by coefficient.
+    Eigen::Matrix<double, 10, 14> J;
+    if (!reach_(q, r, J_r_q != nullptr ? &J : nullptr)) return false;  // sets the workspace to q
     cdts::DualArmWorkspace<double, 7, 7>& ws = workspace_->for_this_thread();
     const Point<double>& X1 = ws.point1();
     const Point<double>& X2 = ws.point2();
@@ -98,8 +101,10 @@ class SeparatedReachingResidual {
       Eigen::Matrix<double, 1, 14> J_d_q;
       J_d_q.head<7>().noalias() = difference.transpose() * ws.point1_jacobian().topRows<3>() / d;
       J_d_q.tail<7>().noalias() = -difference.transpose() * ws.point2_jacobian().topRows<3>() / d;
-      J_r_q->array() /= d;
-      J_r_q->noalias() -= r * (J_d_q / d);
+      J.array() /= d;
+      const Eigen::Matrix<double, 10, 1> value = r;
+      J.noalias() -= value * (J_d_q / d);
+      *J_r_q = J;
     }
     return true;
   }

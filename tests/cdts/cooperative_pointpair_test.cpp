@@ -33,6 +33,23 @@ TEST(EndEffectorPoint, IsTheFrameOriginAndItsJacobianMatchesFiniteDifferences) {
   }
 }
 
+TEST(EndEffectorPoint, WrittenOutSandwichIsTheTwoProductsForAnyMotor) {
+  // origin_sandwich and its matrix are the polynomials of M e0 M̃ and of its differential, also
+  // for a motor that is not unit (the solver's trial points are not renormalised).
+  std::mt19937 rng(32);
+  std::uniform_real_distribution<double> coefficient(-2.0, 2.0);
+  for (int trial = 0; trial < 500; ++trial) {
+    Motor<double> M;
+    for (double& c : M.c) c = coefficient(rng);
+    const Point<double> X = cdts::detail::origin_sandwich(M);
+    const Point<double> expected = apply(M, origin<double>());
+    for (int k = 0; k < 5; ++k) EXPECT_NEAR(X[k], expected[k], 1e-14 * 16.0) << k;
+    const Eigen::Matrix<double, 5, 8> S = cdts::detail::origin_sandwich_matrix(M);
+    const auto S_expected = cdts::sandwich_matrix(M, origin<double>());
+    EXPECT_LE((S - S_expected).cwiseAbs().maxCoeff(), 1e-14 * 8.0);
+  }
+}
+
 struct ArmPair {
   RandomChain c1, c2;
   Eigen::Matrix<double, 7, 1> q1;

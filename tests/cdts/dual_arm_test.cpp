@@ -173,6 +173,35 @@ TEST(DualArmWorkspace, ValueOnlyAndJacobianPathsAgreeAndCachesAreConsistent) {
   }
 }
 
+TEST(DualArmWorkspace, RequestedJacobiansComeWithTheValuesAndChangeNoResult) {
+  // request_jacobians(): the value accessors compute each arm's FK with its Jacobian, so the
+  // Jacobians asked for afterwards are already there; every result is the Jacobian-first
+  // workspace's, bit for bit. A new q drops the request.
+  std::mt19937 rng(58);
+  const auto system = test::panda_system();
+  cdts::DualArmWorkspace<double, 7, 7> requested(system), eager(system);
+  for (int trial = 0; trial < 20; ++trial) {
+    const auto q = test::random_configuration(rng, system);
+    requested.set_configuration(q);
+    requested.request_jacobians();
+    eager.set_configuration(q);
+    const Point<double> X1 = requested.point1();
+    const double* J_x1 = requested.point1_jacobian().data();
+    const Motor<double> M2 = requested.motor2();
+    EXPECT_EQ(requested.point1_jacobian().data(), J_x1);
+    eager.evaluate_all();
+    for (int k = 0; k < 5; ++k) EXPECT_EQ(X1[k], eager.point1()[k]);
+    for (int k = 0; k < 8; ++k) EXPECT_EQ(M2[k], eager.motor2()[k]);
+    EXPECT_EQ((requested.cooperative_pointpair_jacobian() - eager.cooperative_pointpair_jacobian())
+                  .norm(),
+              0.0);
+    EXPECT_EQ(
+        (requested.motor_jacobian(cdts::Motion::arm2) - eager.motor_jacobian(cdts::Motion::arm2))
+            .norm(),
+        0.0);
+  }
+}
+
 // Issue 15: the workspace's arm1_kinematics() (FK and Jacobian of arm 1) is what the old,
 // misleading arm1() computed; the deprecated name still forwards to it for one release.
 TEST(DualArmWorkspace, ArmKinematicsAreTheChainsEndEffectorAndJacobian) {

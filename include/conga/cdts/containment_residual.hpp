@@ -41,7 +41,8 @@ class ContainmentResidual : public Residual<ContainmentResidual<T, N1, N2, Primi
 
   template <class R, class J>
   void evaluate(Workspace& ws, R&& r, J* J_r_q) const {
-    if (J_r_q != nullptr) *J_r_q = map_.lazyProduct(ws.cooperative_pointpair_jacobian());
+    if (J_r_q != nullptr)
+      detail::multiply_columns<false>(map_, ws.cooperative_pointpair_jacobian(), *J_r_q);
     detail::write_value(r,
                         Multivector<T, blades>(commutator(primitive_, ws.cooperative_pointpair())));
   }

@@ -19,10 +19,57 @@
 
 namespace conga::cdts {
 
+namespace detail {
+
+/// M e0 M̃ written out, for any motor M (unit or not): with the rotor part m0..m3 and the dual
+/// part m4..m7,
+///   x = −2 (m7 (m1, m2, m3) + m0 (m4, m5, m6) + (m4, m5, m6) × (m1, m2, m3))   (e1, e2, e3),
+///   e0: m0² + m1² + m2² + m3²,   e∞: 2 (m4² + m5² + m6² + m7²):
+/// the same polynomial as the two geometric products, in 25 multiplications instead of about
+/// 100 (the e∞ part is ½|x|² for a unit motor). docs/math/cdts.md §3.
+template <class T>
+[[nodiscard]] Point<T> origin_sandwich(const Motor<T>& M) {
+  const T &m0 = M[0], &m1 = M[1], &m2 = M[2], &m3 = M[3];
+  const T &m4 = M[4], &m5 = M[5], &m6 = M[6], &m7 = M[7];
+  return Point<T>{{T(-2) * (m7 * m1 + m0 * m4 + m5 * m3 - m6 * m2),
+                   T(-2) * (m7 * m2 + m0 * m5 + m6 * m1 - m4 * m3),
+                   T(-2) * (m7 * m3 + m0 * m6 + m4 * m2 - m5 * m1),
+                   m0 * m0 + m1 * m1 + m2 * m2 + m3 * m3,
+                   T(2) * (m4 * m4 + m5 * m5 + m6 * m6 + m7 * m7)}};
+}
+
+/// ∂(M e0 M̃)/∂M, the 5 × 8 matrix of the differential of origin_sandwich (rows e1, e2, e3, e0,
+/// e∞; columns the motor's blades): the point Jacobian is this matrix times ∂M/∂q.
+template <class T>
+[[nodiscard]] Eigen::Matrix<T, 5, 8> origin_sandwich_matrix(const Motor<T>& M) {
+  const T &m0 = M[0], &m1 = M[1], &m2 = M[2], &m3 = M[3];
+  const T &m4 = M[4], &m5 = M[5], &m6 = M[6], &m7 = M[7];
+  Eigen::Matrix<T, 5, 8> S;
+  S << m4, m7, -m6, m5, m0, m3, -m2, m1,  //
+      m5, m6, m7, -m4, -m3, m0, m1, m2,   //
+      m6, -m5, m4, m7, m2, -m1, m0, m3,   //
+      m0, m1, m2, m3, T(0), T(0), T(0), T(0), T(0), T(0), T(0), T(0), m4, m5, m6, m7;
+  S.template topRows<3>() *= T(-2);
+  S.row(3) *= T(2);
+  S.row(4) *= T(4);
+  return S;
+}
+
+/// X = M e0 M̃ and J_x_q = ∂X/∂q from J_m_q = ∂M/∂q (8 × N): 5 × N, written column by column.
+template <class T, class DJ, class DOut>
+Point<T> origin_sandwich_jacobian(const Motor<T>& M,
+                                  const Eigen::MatrixBase<DJ>& J_m_q,
+                                  DOut&& J_x_q) {
+  multiply_columns<false>(origin_sandwich_matrix(M), J_m_q, J_x_q);
+  return origin_sandwich(M);
+}
+
+}  // namespace detail
+
 /// X = M e0 M̃: the conformal point (weight 1) at the origin of the end-effector frame.
 template <class T>
 [[nodiscard]] Point<T> end_effector_point(const Motor<T>& M) {
-  return apply(M, origin<T>());
+  return detail::origin_sandwich(M);
 }
 
 /// X_k with J_x_q = ∂X_k/∂q_k (5 × N, rows {e1, e2, e3, e0, e∞}; the e0 row is zero up to rounding,
@@ -32,7 +79,7 @@ Point<T> end_effector_point(const ArmKinematics<T, N>& arm,
                             MultivectorJacobian<T, masks::point, N>* J_x_q = nullptr) {
   if (J_x_q == nullptr) return end_effector_point(arm.motor);
   J_x_q->resize(5, arm.joints());
-  return sandwich_jacobian(arm.motor, arm.jacobian, origin<T>(), *J_x_q);
+  return detail::origin_sandwich_jacobian(arm.motor, arm.jacobian, *J_x_q);
 }
 
 /// The same, writing J_x_q into an Eigen matrix or a block of one, 5 × N (conventions §3: sizes

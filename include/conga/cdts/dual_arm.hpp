@@ -161,7 +161,14 @@ class DualArmWorkspace {
     q_ = q;
     has_configuration_ = true;
     valid_ = 0;
+    jacobians_requested_ = false;
   }
+  /// Says that Jacobians will be asked for at the current configuration: from now until q
+  /// changes, the value accessors (motor1, point1, ...) compute each arm's FK together with its
+  /// Jacobian, instead of a motor-only pass that the first Jacobian accessor would repeat. The
+  /// residuals' call operator requests them when it is asked for a Jacobian, so that a check on
+  /// a value first (the pointpair residuals' separation) costs no second FK per arm.
+  void request_jacobians() noexcept { jacobians_requested_ = true; }
   template <class D1, class D2>
   void set_configuration(const Eigen::MatrixBase<D1>& q1, const Eigen::MatrixBase<D2>& q2) {
     set_configuration(system_.stack(q1, q2));
@@ -289,6 +296,7 @@ class DualArmWorkspace {
   template <int K>
   const auto& arm_value() {
     constexpr unsigned value_bit = K == 1 ? cached_arm1_value : cached_arm2_value;
+    if (jacobians_requested_) (void)arm_with_jacobian<K>();
     if (!has(value_bit)) {
       require_configuration();
       if constexpr (K == 1) {
@@ -358,6 +366,7 @@ class DualArmWorkspace {
   const Point<T>& point_value() {
     constexpr unsigned bit = K == 1 ? cached_point1_value : cached_point2_value;
     Point<T>& X = K == 1 ? X1_ : X2_;
+    if (jacobians_requested_) point_with_jacobian<K>();
     if (!has(bit)) {
       X = end_effector_point(arm_value<K>().motor);
       mark(bit);
@@ -369,13 +378,13 @@ class DualArmWorkspace {
     constexpr unsigned bits = K == 1 ? (cached_point1_value | cached_point1_jacobian)
                                      : (cached_point2_value | cached_point2_jacobian);
     if (has(bits)) return;
-    // X_k = M_k e0 M̃_k with J_x = 2⟨(∂M_k) e0 M̃_k⟩₁, read from the arm's columns in place (the
-    // computation of end_effector_point(arm, &J)).
+    // X_k = M_k e0 M̃_k with J_x = ∂X_k/∂M_k · ∂M_k/∂q_k, read from the arm's columns in place
+    // (the computation of end_effector_point(arm, &J)).
     const Motor<T>& M = arm_with_jacobian<K>();
     if constexpr (K == 1) {
-      X1_ = sandwich_jacobian(M, arm_jacobian<1>(), origin<T>(), J_x1_q1_);
+      X1_ = detail::origin_sandwich_jacobian(M, arm_jacobian<1>(), J_x1_q1_);
     } else {
-      X2_ = sandwich_jacobian(M, arm_jacobian<2>(), origin<T>(), J_x2_q2_);
+      X2_ = detail::origin_sandwich_jacobian(M, arm_jacobian<2>(), J_x2_q2_);
     }
     mark(bits);
   }
@@ -395,6 +404,7 @@ class DualArmWorkspace {
   ThreadCopies threads_;
   Configuration q_;
   bool has_configuration_ = false;
+  bool jacobians_requested_ = false;  // request_jacobians() since q last changed
   unsigned valid_ = 0;
 
   ArmKinematics<T, N1> arm1_;  // the motor; the Jacobian only as arm1_kinematics()' copy

@@ -71,6 +71,12 @@ inline void write_column(Out&& J, Eigen::Index j, const Multivector<T, M>& x) {
 /// the same kernel without the extra stores. The block-form tests check that both agree bit for
 /// bit (conventions §3; a compiler that fuses multiply-adds on its own, e.g. g++ -O3 with FMA, may
 /// round the two differently). out must not overlap `in`.
+///
+/// A map whose row count is not a whole number of Eigen's SIMD packets for T (5 or 10 rows: a
+/// point's or a pointpair's blades) is first copied into one padded with zero rows to the next
+/// whole packet, and every output form gets its columns from that padded product: Eigen runs a
+/// lazy product of such a map coefficient by coefficient, in scalar code (a 5×10 · 10×14 product
+/// took 53 ns against 27 ns padded, a 5×8 · 8×7 19 against 8; benchmarks/cdts).
 template <bool Accumulate, class DA, class DIn, class Out>
 inline void multiply_columns(const Eigen::MatrixBase<DA>& A,
                              const Eigen::MatrixBase<DIn>& in,
@@ -79,6 +85,33 @@ inline void multiply_columns(const Eigen::MatrixBase<DA>& A,
   static_assert(rows != Eigen::Dynamic && inner != Eigen::Dynamic, "the map must be fixed-size");
   using T = typename DA::Scalar;
   eigen_assert(in.rows() == inner && out.rows() == rows && out.cols() == in.cols());
+  constexpr int packet = Eigen::internal::packet_traits<T>::size;
+  constexpr int padded_rows = (rows + packet - 1) / packet * packet;
+  if constexpr (packet > 1 && padded_rows != rows) {
+    Eigen::Matrix<T, padded_rows, inner> padded;
+    padded.template topRows<rows>() = A;
+    padded.template bottomRows<padded_rows - rows>().setZero();
+    if constexpr (DIn::ColsAtCompileTime != Eigen::Dynamic) {
+      // The whole product at once (half the time of column by column; the same kernel per
+      // column, so the same bits).
+      const Eigen::Matrix<T, padded_rows, DIn::ColsAtCompileTime> product = padded.lazyProduct(in);
+      if constexpr (Accumulate) {
+        out += product.template topRows<rows>();
+      } else {
+        out = product.template topRows<rows>();
+      }
+      return;
+    }
+    for (Eigen::Index j = 0; j < in.cols(); ++j) {
+      const Eigen::Matrix<T, padded_rows, 1> column = padded.lazyProduct(in.col(j));
+      if constexpr (Accumulate) {
+        out.col(j) += column.template head<rows>();
+      } else {
+        out.col(j) = column.template head<rows>();
+      }
+    }
+    return;
+  }
   const typename DA::PlainObject& a = A.derived();  // a reference when A is a matrix
   if constexpr (std::remove_cvref_t<Out>::OuterStrideAtCompileTime != Eigen::Dynamic) {
     if constexpr (Accumulate) {
@@ -228,7 +261,7 @@ inline Multivector<T, sandwich_mask_v<MV, MX>> sandwich_jacobian(const Multivect
                                                                  const Eigen::MatrixBase<DJ>& J_v_q,
                                                                  const Multivector<T, MX>& X,
                                                                  DOut&& J_y_q) {
-  J_y_q = sandwich_matrix(V, X).lazyProduct(J_v_q);
+  detail::multiply_columns<false>(sandwich_matrix(V, X), J_v_q, J_y_q);
   return apply(V, X);
 }
 

@@ -148,6 +148,7 @@ class Residual {
     // once, and the caches must not be shared between them (dual_arm.hpp, for_this_thread).
     Workspace& ws = workspace_->for_this_thread();
     ws.set_configuration(q);
+    if (J_r_q != nullptr) ws.request_jacobians();
     const Derived& self = static_cast<const Derived&>(*this);
     if constexpr (requires { self.evaluable(ws); }) {
       if (!self.evaluable(ws)) {
@@ -155,8 +156,27 @@ class Residual {
         return false;
       }
     }
-    self.evaluate(ws, r, J_r_q);
-    return r.allFinite() && detail::finite(J_r_q);
+    using JacobianOut = std::remove_cvref_t<J>;
+    constexpr bool fixed_size =
+        Derived::rows_at_compile_time != Eigen::Dynamic && joints_at_compile_time != Eigen::Dynamic;
+    if constexpr (fixed_size && (JacobianOut::RowsAtCompileTime == Eigen::Dynamic ||
+                                 JacobianOut::OuterStrideAtCompileTime == Eigen::Dynamic)) {
+      // A solver's Jacobian block (optim::JacobianRef: rows and stride known at run time only)
+      // gets the products of a fixed-size matrix, which Eigen unrolls and vectorises; into the
+      // block itself they ran coefficient by coefficient (the Jacobian of reach_plane's residual
+      // took 70 ns instead of 15).
+      if (J_r_q == nullptr) {
+        self.evaluate(ws, r, static_cast<JacobianOut*>(nullptr));
+        return r.allFinite();
+      }
+      Eigen::Matrix<T, Derived::rows_at_compile_time, joints_at_compile_time> jacobian;
+      self.evaluate(ws, r, &jacobian);
+      *J_r_q = jacobian;
+      return r.allFinite() && jacobian.allFinite();
+    } else {
+      self.evaluate(ws, r, J_r_q);
+      return r.allFinite() && detail::finite(J_r_q);
+    }
   }
 
  private:
