@@ -16,10 +16,12 @@
 //                      computeFrameJacobian(LOCAL_WORLD_ALIGNED), which runs the FK itself)
 //   everything         conga only: M, link motors, ∂M/∂q and the geometric Jacobian in one pass
 //   batch_*            conga only: the same 64 configurations as one (64, 7) array through
-//                      ChainBatch<7, 4> (four configurations per pack), motors and row-major
-//                      Jacobians into (64, 8) and (64, rows, 7) arrays; `configuration` is the
-//                      time per configuration. single_call_loop_geometric_jacobian: the same
-//                      arrays filled by one single call per row, for comparison.
+//                      ChainBatch<7> (conga::native_lanes configurations per pack: 8 with
+//                      AVX-512, 4 with AVX2), motors and row-major Jacobians into (64, 8) and
+//                      (64, rows, 7) arrays; `configuration` is the time per configuration.
+//                      batch4_fk_geometric_jacobian: four per pack whatever the build (what an
+//                      AVX2 machine runs). single_call_loop_geometric_jacobian: the same arrays
+//                      filled by one single call per row, for comparison.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -187,7 +189,7 @@ void set_configuration_counter(benchmark::State& state) {
 }
 
 void conga_batch_fk_end_effector(benchmark::State& state) {
-  const conga::ChainBatch<7, 4> batch(conga::robots::franka_panda());
+  const conga::ChainBatch<7> batch(conga::robots::franka_panda());
   BatchArrays a;
   for (auto _ : state) {
     batch.end_effector(a.Q.data(), 0, kConfigurations, a.motors.data());
@@ -199,7 +201,7 @@ void conga_batch_fk_end_effector(benchmark::State& state) {
 BENCHMARK(conga_batch_fk_end_effector);
 
 void conga_batch_fk_analytic_jacobian(benchmark::State& state) {
-  const conga::ChainBatch<7, 4> batch(conga::robots::franka_panda());
+  const conga::ChainBatch<7> batch(conga::robots::franka_panda());
   BatchArrays a;
   for (auto _ : state) {
     batch.end_effector(a.Q.data(), 0, kConfigurations, a.motors.data(), a.jacobians.data());
@@ -212,7 +214,7 @@ void conga_batch_fk_analytic_jacobian(benchmark::State& state) {
 BENCHMARK(conga_batch_fk_analytic_jacobian);
 
 void conga_batch_fk_geometric_jacobian(benchmark::State& state) {
-  const conga::ChainBatch<7, 4> batch(conga::robots::franka_panda());
+  const conga::ChainBatch<7> batch(conga::robots::franka_panda());
   BatchArrays a;
   for (auto _ : state) {
     batch.end_effector(a.Q.data(), 0, kConfigurations, a.motors.data(), a.jacobians.data(),
@@ -224,6 +226,20 @@ void conga_batch_fk_geometric_jacobian(benchmark::State& state) {
   set_configuration_counter(state);
 }
 BENCHMARK(conga_batch_fk_geometric_jacobian);
+
+void conga_batch4_fk_geometric_jacobian(benchmark::State& state) {
+  const conga::ChainBatch<7, 4> batch(conga::robots::franka_panda());
+  BatchArrays a;
+  for (auto _ : state) {
+    batch.end_effector(a.Q.data(), 0, kConfigurations, a.motors.data(), a.jacobians.data(),
+                       conga::JacobianFrame::world_aligned);
+    benchmark::DoNotOptimize(a.motors.data());
+    benchmark::DoNotOptimize(a.jacobians.data());
+    benchmark::ClobberMemory();
+  }
+  set_configuration_counter(state);
+}
+BENCHMARK(conga_batch4_fk_geometric_jacobian);
 
 void conga_single_call_loop_geometric_jacobian(benchmark::State& state) {
   const conga::Chain<double, 7> panda = conga::robots::franka_panda();

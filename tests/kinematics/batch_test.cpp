@@ -1,6 +1,7 @@
 // Tests of conga/kinematics/batch.hpp (ChainBatch) and conga/common/lanes.hpp: every row of a
 // batch against the single call on that row, at many random configurations, for the Panda and a
-// random 6-joint chain with prismatic joints and tilted axes, with 2, 4 and 8 lanes.
+// random 6-joint chain with prismatic joints and tilted axes, with 2, 4 and 8 lanes and the
+// build's native width; the lanes' sin/cos fallback and the packs-to-rows transpose on their own.
 #include "conga/kinematics/batch.hpp"
 
 #include <gtest/gtest.h>
@@ -10,6 +11,7 @@
 #include <random>
 #include <vector>
 
+#include "conga/common/detail/lanes_transpose.hpp"
 #include "conga/common/lanes.hpp"
 #include "conga/robots/franka_panda.hpp"
 #include "test_chains.hpp"
@@ -122,6 +124,15 @@ TEST(ChainBatch, SixJointChainWithPrismaticJointsAndTiltedAxes) {
   const std::vector<double> Q = configurations(chain, 1001, 12);
   expect_rows_match<6, 4>(chain, Q, 0, 1001);
   expect_rows_match<6, 2>(chain, Q, 0, 1001);
+  expect_rows_match<6, 8>(chain, Q, 0, 1001);  // 125 packs and 1 single row
+}
+
+TEST(ChainBatch, DefaultWidthIsTheNativeOne) {
+  static_assert(ChainBatch<7>::lanes == native_lanes);
+  static_assert(native_lanes == 2 || native_lanes == 4 || native_lanes == 8);
+  const Chain<double, 7> panda = robots::franka_panda<double>();
+  const std::vector<double> Q = configurations(panda, 203, 14);
+  expect_rows_match<7, native_lanes>(panda, Q, 1, 203);
 }
 
 TEST(ChainBatch, WritesOnlyTheRowsItIsGiven) {
@@ -160,6 +171,68 @@ TEST(Lanes, SinCosEqualTheScalarKernelInEveryLane) {
       ASSERT_EQ(std::signbit(s[k]), std::signbit(s1)) << x[k];
     }
   }
+}
+
+/// Every lane of a pack against the scalar kernel, with one out-of-range value (the library's
+/// fallback) at each lane in turn and the others in range: the pack's range test is one vector
+/// comparison, so a single lane must still take the fallback and leave its neighbours alone.
+template <int W>
+void expect_sincos_lanes_with_one_out_of_range() {
+  std::mt19937 rng(4);
+  std::uniform_real_distribution<double> u(-60.0, 60.0);
+  const double outside[] = {1.5e5, -2.5e5, std::numeric_limits<double>::infinity(),
+                            std::numeric_limits<double>::quiet_NaN()};
+  for (int bad = -1; bad < W; ++bad)
+    for (const double x_bad : outside) {
+      Lanes<W> x;
+      for (int k = 0; k < W; ++k) x[k] = k == bad ? x_bad : u(rng);
+      Lanes<W> s, c;
+      detail::sincos(x, s, c);
+      for (int k = 0; k < W; ++k) {
+        double s1, c1;
+        detail::sincos(x[k], s1, c1);
+        if (std::isnan(s1)) {
+          EXPECT_TRUE(std::isnan(s[k]) && std::isnan(c[k])) << x[k];
+          continue;
+        }
+        ASSERT_EQ(s[k], s1) << "lane " << k << " of " << W << ", x = " << x[k];
+        ASSERT_EQ(c[k], c1) << "lane " << k << " of " << W << ", x = " << x[k];
+      }
+    }
+}
+
+TEST(Lanes, SinCosFallBackLaneByLane) {
+  expect_sincos_lanes_with_one_out_of_range<2>();
+  expect_sincos_lanes_with_one_out_of_range<4>();
+  expect_sincos_lanes_with_one_out_of_range<8>();
+}
+
+/// store_rows: out[k · Count + m] = pack m, lane k, for whole blocks and a remainder.
+template <int W, int Count>
+void expect_store_rows_transposes() {
+  std::vector<Lanes<W>> packs(Count);
+  for (int m = 0; m < Count; ++m)
+    for (int k = 0; k < W; ++k) packs[static_cast<std::size_t>(m)][k] = 1000.0 * k + m;
+  std::vector<double> out(static_cast<std::size_t>(W * Count + 1), -7.0);
+  detail::store_rows<W, Count>(
+      [&](int m) -> const Lanes<W>& { return packs[static_cast<std::size_t>(m)]; }, out.data());
+  for (int k = 0; k < W; ++k)
+    for (int m = 0; m < Count; ++m)
+      ASSERT_EQ(out[static_cast<std::size_t>(k * Count + m)], 1000.0 * k + m)
+          << "W " << W << ", Count " << Count << ", row " << k << ", quantity " << m;
+  EXPECT_EQ(out.back(), -7.0);  // nothing written past the W rows
+}
+
+TEST(Lanes, StoreRowsTransposesBlocksAndRemainders) {
+  expect_store_rows_transposes<2, 8>();
+  expect_store_rows_transposes<2, 7>();
+  expect_store_rows_transposes<4, 8>();
+  expect_store_rows_transposes<4, 42>();
+  expect_store_rows_transposes<4, 3>();
+  expect_store_rows_transposes<8, 8>();
+  expect_store_rows_transposes<8, 42>();
+  expect_store_rows_transposes<8, 56>();
+  expect_store_rows_transposes<8, 5>();
 }
 
 TEST(Lanes, ArithmeticIsLaneByLane) {

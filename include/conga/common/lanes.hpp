@@ -26,6 +26,21 @@
 
 namespace conga {
 
+/// The pack width that fills the build's widest SIMD register with doubles: 8 with AVX-512, 4
+/// with AVX (AVX2), 2 otherwise (SSE2, NEON, or no vectors at all). Any width gives the same
+/// results; a pack wider than the registers is a poor choice, not a wrong one (g++ splits its
+/// generic vector operations through memory: Lanes<8> with AVX2 only, or Lanes<4> with SSE2
+/// only, measured 2–3× slower per configuration than the native width), and a narrower one
+/// leaves half of each instruction idle (Lanes<4> under AVX-512: 1.8× slower than Lanes<8>,
+/// docs/benchmarks.md).
+#if defined(__AVX512F__)
+inline constexpr int native_lanes = 8;
+#elif defined(__AVX__)
+inline constexpr int native_lanes = 4;
+#else
+inline constexpr int native_lanes = 2;
+#endif
+
 namespace detail {
 #if defined(__GNUC__) || defined(__clang__)
 // The generic vector of W doubles, named at namespace scope: g++ drops the vector attribute of a
@@ -158,6 +173,13 @@ struct Lanes {
     detail::sincos_reduced(xv, sv, cv);
     __builtin_memcpy(s.v, &sv, sizeof sv);
     __builtin_memcpy(c.v, &cv, sizeof cv);
+    // The range test of all lanes as one vector comparison and one branch (false for NaN, as
+    // sincos_in_range): lane by lane it was a compare and a branch per lane, which in a batch
+    // (throughput-bound, unlike the single call) measured about 5 % of FK + Jacobian.
+    const auto in_range = (xv <= 1e5) & (xv >= -1e5);
+    long long all_in_range = -1;
+    for (int k = 0; k < W; ++k) all_in_range &= in_range[k];
+    if (all_in_range != 0) return;
 #else
     for (int k = 0; k < W; ++k) detail::sincos_reduced(x.v[k], s.v[k], c.v[k]);
 #endif

@@ -6,9 +6,18 @@
 /// chain with every scalar a pack of W lanes (conga/common/lanes.hpp). Groups of W rows of the
 /// input are transposed into packs, evaluated by Chain's own forward kinematics and Jacobians
 /// (one code path: lane k does exactly the operations of the single call on row k), and the
-/// results transposed back into rows; the last n mod W rows take the single call. The gain is
+/// results transposed back into rows (W × W blocks by shuffles, conga/common/detail/
+/// lanes_transpose.hpp); the last n mod W rows take the single call. The gain is
 /// instruction-level parallelism: a single configuration is one long chain of dependent motor
 /// products, W of them side by side fill the SIMD units (AVX2: W = 4 doubles per instruction).
+///
+/// Width: a batch, unlike the single call, is limited by arithmetic throughput — the single
+/// call's sin/cos kernel and Jacobian run in the idle slots of its dependent product chain,
+/// while W lanes of packs keep the vector units busy with every operation of every row. So the
+/// time per pack hardly depends on W and the time per configuration falls as 1/W up to the
+/// register width, and rises steeply beyond it. The default W is `native_lanes`
+/// (conga/common/lanes.hpp: 8 with AVX-512, 4 with AVX2, 2 otherwise); name W where translation
+/// units built for different instruction sets must agree on the type.
 ///
 /// Results: lane k does the operations of the single call on row k, so without FMA contraction
 /// the motors and geometric Jacobians have the single call's bits, and ∂M/∂q may differ in its
@@ -24,13 +33,14 @@
 
 #include <Eigen/Core>
 
+#include "conga/common/detail/lanes_transpose.hpp"
 #include "conga/common/lanes.hpp"
 #include "conga/kinematics/chain.hpp"
 #include "conga/kinematics/jacobian_frame.hpp"
 
 namespace conga {
 
-template <int N, int W = 4>
+template <int N, int W = native_lanes>
 class ChainBatch {
   static_assert(N != Eigen::Dynamic && N > 0,
                 "ChainBatch needs a joint count fixed at compile time");
@@ -89,12 +99,11 @@ class ChainBatch {
         } else {
           M = packed_.end_effector(q, &packed_J, frame);
         }
-        for (int k = 0; k < W; ++k)
-          for (int r = 0; r < Rows; ++r)
-            for (int j = 0; j < N; ++j) J[((i + k) * Rows + r) * N + j] = packed_J(r, j)[k];
+        // Row-major per row: quantity m is entry (m / N, m % N).
+        detail::store_rows<W, Rows * N>(
+            [&](int m) -> const Pack& { return packed_J(m / N, m % N); }, J + i * Rows * N);
       }
-      for (int k = 0; k < W; ++k)
-        for (int c = 0; c < 8; ++c) motors[(i + k) * 8 + c] = M[c][k];
+      detail::store_rows<W, 8>([&](int c) -> const Pack& { return M[c]; }, motors + i * 8);
     }
     for (std::size_t i = packed_end; i < end; ++i) single<Rows>(Q, i, motors, J, frame);
   }
