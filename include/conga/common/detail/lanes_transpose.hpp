@@ -53,36 +53,47 @@ CONGA_LANES_INLINE void transpose_square(V* v) {
     }
   }
 }
-#endif
 
-#if defined(__GNUC__) || defined(__clang__)
-/// Quantities [M, M + W) of store_rows, as one transposed block.
-template <int W, int Count, int M, class Pack>
-CONGA_LANES_INLINE void store_block(const Pack& pack, double* out) {
+/// A pack into a vector. One whole-object copy per pack, as in Lanes' own operations (which the
+/// compilers turn into one vector load): copying a block of consecutive packs into an array of
+/// vectors in a loop became one merged block copy through the stack, in 16-byte pieces under
+/// -mtune=haswell, then read back as 32-byte vectors, which stalls on store forwarding. Through a
+/// reference, not a return value: no signature carries a vector type (see Lanes).
+template <int W>
+CONGA_LANES_INLINE void load_vector(typename Lanes<W>::Vector& v, const Lanes<W>& p) {
+  __builtin_memcpy(&v, p.v, sizeof v);
+}
+
+template <int W, int Count, int M, class Pack, int... R>
+CONGA_LANES_INLINE void store_block(const Pack& pack,
+                                    double* out,
+                                    std::integer_sequence<int, R...>) {
   using V = typename Lanes<W>::Vector;
   V v[W];
-  for (int r = 0; r < W; ++r) __builtin_memcpy(&v[r], pack(M + r).v, sizeof(V));
+  (load_vector<W>(v[R], pack(M + R)), ...);
   transpose_square<W>(v);
-  for (int k = 0; k < W; ++k)
-    __builtin_memcpy(out + static_cast<std::ptrdiff_t>(k) * Count + M, &v[k], sizeof(V));
+  (__builtin_memcpy(out + static_cast<std::ptrdiff_t>(R) * Count + M, &v[R], sizeof(V)), ...);
 }
 
 template <int W, int Count, class Pack, int... B>
 CONGA_LANES_INLINE void store_blocks([[maybe_unused]] const Pack& pack,
                                      [[maybe_unused]] double* out,
                                      std::integer_sequence<int, B...>) {
-  (store_block<W, Count, B * W>(pack, out), ...);
+  (store_block<W, Count, B * W>(pack, out, std::make_integer_sequence<int, W>{}), ...);
 }
 #endif
 
 /// Writes Count quantities of W rows: out[k · Count + m] = pack(m)[k] for k < W, m < Count.
 /// `pack(m)` returns quantity m as a const Lanes<W>&. Whole W × W blocks go through
-/// transpose_square, the last Count mod W quantities element by element. The blocks are unrolled
+/// transpose_square when W ≤ native_lanes, the last Count mod W quantities (and every quantity of
+/// a wider pack) element by element. The blocks are unrolled
 /// at compile time, so that `pack`'s index arithmetic folds to constant offsets.
 template <int W, int Count, class Pack>
 CONGA_LANES_INLINE void store_rows(const Pack& pack, double* out) {
 #if defined(__GNUC__) || defined(__clang__)
-  constexpr int blocks = (W == 2 || W == 4 || W == 8) ? Count / W : 0;
+  // Only up to the registers' width: wider generic vectors are split by the compiler, partly
+  // through memory, and their shuffles measured slower than the element-by-element copy.
+  constexpr int blocks = (W == 2 || W == 4 || W == 8) && W <= native_lanes ? Count / W : 0;
   store_blocks<W, Count>(pack, out, std::make_integer_sequence<int, blocks>{});
 #else
   constexpr int blocks = 0;
