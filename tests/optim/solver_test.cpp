@@ -7,6 +7,7 @@
 
 #include <Eigen/LU>
 #include <Eigen/QR>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -197,6 +198,55 @@ TEST(Solver, RedundantZeroResidualReach) {
   const Summary s = solve(problem, q);
   EXPECT_EQ(s.status, Status::converged) << s.brief_report();
   EXPECT_LE(s.final_cost, 1e-24);
+}
+
+TEST(Solver, FewerRowsThanVariablesTakesTheSameStepsAsTheFullSystem) {
+  // m < n without constraints: the solver solves the m × m system (I + J E Jᵀ)u = r̃ instead of
+  // the n × n one (docs/math/solvers.md §3). Appending zero rows (m ≥ n: the n × n path) leaves the
+  // problem and every step mathematically the same, so both runs must take the same path, also
+  // with bounds that clamp (the second set of bounds holds joints at their limits).
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> angle(-1.0, 1.0);
+  for (int instance = 0; instance < 20; ++instance) {
+    PlanarArm<6> arm{{0.4, 0.35, 0.3, 0.25, 0.2, 0.15}, {0, 0}};
+    const Eigen::Vector2d target(0.3 + 0.4 * angle(rng), 0.5 + 0.3 * angle(rng));
+    Vector<6> lower = Vector<6>::Constant(-kInf), upper = Vector<6>::Constant(kInf);
+    if (instance % 2 == 1) {
+      lower = Vector<6>::Constant(-0.3);
+      upper = Vector<6>::Constant(0.6);
+    }
+    Vector<6> start;
+    for (int i = 0; i < 6; ++i) start[i] = 0.3 * angle(rng);
+    Problem<6> dual, full;
+    dual.add_residual(2, test::reach_term<6, 6>(arm, target));
+    full.add_residual(2, test::reach_term<6, 6>(arm, target));
+    full.add_residual(5, [](const Vector<6>&, ValueRef r, JacobianRef<6>* J) {
+      r.setZero();
+      if (J != nullptr) J->setZero();
+    });
+    dual.set_bounds(lower, upper);
+    full.set_bounds(lower, upper);
+    Vector<6> q_dual = start.cwiseMax(lower).cwiseMin(upper), q_full = q_dual;
+    const Summary s_dual = solve(dual, q_dual);
+    const Summary s_full = solve(full, q_full);
+    // The same path: the cost after each of the first iterations, the status and the final
+    // cost. Near the end rounding may take one iteration more or less (where the target is out
+    // of reach inside the box the last steps run along a valley of f so flat that the stop point
+    // moves by up to 1e-6 rad while f agrees to 1e-11).
+    EXPECT_EQ(s_dual.status, s_full.status) << instance << ": " << s_dual.brief_report();
+    EXPECT_LE(std::abs(s_dual.iterations - s_full.iterations), 1) << instance;
+    const std::size_t common = std::min<std::size_t>(
+        {s_dual.cost_history.size(), s_full.cost_history.size(), std::size_t{4}});
+    for (std::size_t k = 0; k < common; ++k)
+      EXPECT_NEAR(s_dual.cost_history[k], s_full.cost_history[k],
+                  1e-11 * std::max(1.0, s_full.cost_history[k]))
+          << instance << ", iteration " << k;
+    EXPECT_NEAR(s_dual.final_cost, s_full.final_cost, 1e-9 * std::max(1.0, s_full.final_cost))
+        << instance;
+    if (s_full.final_cost < 1e-20) {  // a reached target: the same point, to rounding
+      EXPECT_LE((q_dual - q_full).cwiseAbs().maxCoeff(), 1e-10) << instance;
+    }
+  }
 }
 
 TEST(Solver, MaxIterationsStopsAndReportsHistory) {

@@ -166,7 +166,7 @@ class Solver {
 
   /// JᵀJ, Jᵀr̃ and AᵀA at the current point.
   void linearise() {
-    gram(current_.J, JtJ_);
+    if (!dual_form_) gram(current_.J, JtJ_);
     grad_f_.noalias() = current_.J.transpose() * current_.r;
     if (constrained()) gram(current_.A, AtA_);
   }
@@ -218,6 +218,7 @@ class Solver {
   /// again; rejecting the step and raising λ until it factored instead cost reach_circle six
   /// iterations, and five more while λ came down again (docs/math/solvers.md §4).
   bool compute_step() {
+    if (dual_form_) return compute_dual_step();
     if (compute_damped_step()) return true;
     if (!constrained() || S_.isZero(0.0)) return false;
     S_.setZero();
@@ -280,6 +281,70 @@ class Solver {
     }
     step_ = trial_.q - current_.q;
     return step_.allFinite();
+  }
+
+  /// compute_damped_step for a problem without constraints whose residual has fewer rows m than
+  /// it has variables n (dual_form_: an underdetermined task, e.g. reach_plane's 5 rows on 14
+  /// joints). The same step, from the m × m system instead of the n × n one (push-through
+  /// identity, docs/math/solvers.md §3): with E = (λD′_F)⁻¹ on the free variables and 0 on the
+  /// held ones, (I + J E Jᵀ) u = r̃ + J s_H and s_F = −E J_Fᵀ u solve (J_FᵀJ_F + λD′_F) s_F =
+  /// −J_Fᵀ(r̃ + J_H s_H). JᵀJ is never formed: D′ is the columns' squared norms.
+  bool compute_dual_step() {
+    const int n = static_cast<int>(current_.q.size());
+    const Options& o = options_;
+    const JacobianType& J = current_.J;
+    for (int i = 0; i < n; ++i) damping_[i] = J.col(i).squaredNorm();
+    const double floor = o.min_relative_diagonal * damping_.maxCoeff();
+    for (int i = 0; i < n; ++i) {
+      damping_[i] = std::clamp(std::max(damping_[i], floor), o.min_diagonal, o.max_diagonal);
+      held_[i] = is_held(i, grad_[i]);
+      fixed_step_[i] = 0.0;
+    }
+    for (int pass = 0; pass <= n; ++pass) {
+      const Eigen::Index m = J.rows();
+      dual_system_.setIdentity();
+      for (int i = 0; i < n; ++i) {
+        work_[i] = held_[i] ? 0.0 : 1.0 / (lambda_ * damping_[i]);
+        if (held_[i]) continue;
+        for (Eigen::Index c = 0; c < m; ++c) {
+          const double scaled = work_[i] * J(c, i);
+          for (Eigen::Index r = c; r < m; ++r) dual_system_(r, c) += scaled * J(r, i);
+        }
+      }
+      dual_rhs_ = current_.r;
+      if (pass > 0) dual_rhs_.noalias() += J * fixed_step_;
+      if (!conga::detail::cholesky_in_place(dual_system_, dual_inverse_diagonal_.data()))
+        return false;
+      conga::detail::cholesky_solve_in_place(dual_system_, dual_rhs_,
+                                             dual_inverse_diagonal_.data());
+      rhs_.noalias() = J.transpose() * dual_rhs_;
+      bool clamped = false;
+      for (int i = 0; i < n; ++i) {
+        const double step = held_[i] ? fixed_step_[i] : -work_[i] * rhs_[i];
+        const double target = current_.q[i] + step;
+        const double bounded = std::clamp(target, (*lower_)[i], (*upper_)[i]);
+        trial_.q[i] = bounded;
+        if (!held_[i] && bounded != target) {
+          held_[i] = true;
+          fixed_step_[i] = bounded - current_.q[i];
+          clamped = true;
+        }
+      }
+      if (!clamped) break;
+    }
+    step_ = trial_.q - current_.q;
+    return step_.allFinite();
+  }
+
+  /// The decrease of φ the undamped model predicts for step_: −∇φᵀs − ½ sᵀKs (K = JᵀJ in the
+  /// dual form, as ‖J s‖²).
+  double predicted_decrease() {
+    if (dual_form_) {
+      dual_rhs_.noalias() = current_.J * step_;
+      return -grad_.dot(step_) - 0.5 * dual_rhs_.squaredNorm();
+    }
+    work_.noalias() = model() * step_;
+    return -grad_.dot(step_) - 0.5 * step_.dot(work_);
   }
 
   /// Cholesky factor of A_FᵀA_F + εI in normal_ (held variables decoupled), ε tiny: the
@@ -383,6 +448,9 @@ class Solver {
   double lambda_ = 0.0;
   Eigen::VectorXd small_rhs_, small_work_, small_b_;
   Eigen::MatrixXd small_gram_;
+  bool dual_form_ = false;       // no constraints and fewer residual rows than variables
+  Eigen::MatrixXd dual_system_;  // I + J E Jᵀ of compute_dual_step, then its factor
+  Eigen::VectorXd dual_rhs_, dual_inverse_diagonal_;
 };
 
 template <int N>
@@ -415,6 +483,10 @@ void Solver<N>::solve(const Problem<N>& problem, VectorType& q, Summary& summary
   small_b_.resize(mc);
   small_work_.resize(mc);
   small_gram_.resize(mc, mc);
+  dual_form_ = mc == 0 && mr < n;
+  dual_system_.resize(dual_form_ ? mr : 0, dual_form_ ? mr : 0);
+  dual_rhs_.resize(dual_form_ ? mr : 0);
+  dual_inverse_diagonal_.resize(dual_form_ ? mr : 0);
   summary.reserve_history(o.max_iterations, mc > 0);
 
   // ---- start -----------------------------------------------------------------------------------
@@ -587,8 +659,7 @@ void Solver<N>::solve(const Problem<N>& problem, VectorType& q, Summary& summary
     double predicted = 0.0;
     if (compute_step()) {
       // Decrease of φ predicted by the undamped model ½sᵀKs + ∇φᵀs for the projected step.
-      work_.noalias() = model() * step_;
-      predicted = -grad_.dot(step_) - 0.5 * step_.dot(work_);
+      predicted = predicted_decrease();
       // A vanishing step ends the solve, unless it only vanishes because trial points kept
       // failing to evaluate (then the damping, not convergence, made it small).
       if (feasible && !failed_since_success && small_step(step_.norm())) {
