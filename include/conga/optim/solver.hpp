@@ -164,11 +164,17 @@ class Solver {
     }
   }
 
-  /// JᵀJ, Jᵀr̃ and AᵀA at the current point.
-  void linearise() {
-    if (!dual_form_) gram(current_.J, JtJ_);
+  /// JᵀJ, Jᵀr̃ and AᵀA at the current point (no JᵀJ in the dual form). After an accepted step
+  /// trial_ holds the previous point, whose JᵀJ is still in JtJ_: when J did not change bit for
+  /// bit (linear residuals, such as the joint-change term of every experiment) neither did JᵀJ,
+  /// and the n² column dot products are skipped — a comparison of J costs a fraction of them
+  /// (docs/math/solvers.md §8).
+  void linearise(bool previous_point_in_trial) {
+    if (!dual_form_ && (!previous_point_in_trial || !(current_.J == trial_.J)))
+      gram(current_.J, JtJ_);
     grad_f_.noalias() = current_.J.transpose() * current_.r;
     if (constrained()) gram(current_.A, AtA_);
+    normal_factored_ = false;  // AᵀA changed
   }
 
   /// ∇φ = Jᵀr̃ + Aᵀŷ with ŷ = y + ρc; redone whenever y or ρ change.
@@ -349,8 +355,16 @@ class Solver {
 
   /// Cholesky factor of A_FᵀA_F + εI in normal_ (held variables decoupled), ε tiny: the
   /// minimum-norm solves below treat singular values under √ε·‖A‖ as zero.
+  /// Without held variables the factor depends on AᵀA only, so it is kept until the next
+  /// linearise(): the multiplier projection, the least-squares multipliers and the second-order
+  /// correction at the same point share one factorisation (same bits as three).
   bool factor_normal_matrix(bool respect_held) {
     const int n = static_cast<int>(current_.q.size());
+    bool decoupled = false;
+    if (respect_held)
+      for (int i = 0; i < n; ++i) decoupled = decoupled || held_[i];
+    if (!decoupled && normal_factored_) return true;
+    normal_factored_ = false;
     normal_ = AtA_;
     const double eps = 1e-12 * std::max(AtA_.diagonal().maxCoeff(), 1e-300);
     for (int i = 0; i < n; ++i) {
@@ -362,7 +376,9 @@ class Solver {
         normal_(i, i) += eps;
       }
     }
-    return conga::detail::cholesky_in_place(normal_);
+    const bool factored = conga::detail::cholesky_in_place(normal_);
+    normal_factored_ = factored && !decoupled;
+    return factored;
   }
 
   /// y ← A(AᵀA + εI)⁻¹Aᵀy: the minimum-norm multiplier with the same Aᵀy. Without it the
@@ -446,6 +462,7 @@ class Solver {
   double rho_ = 0.0;
   double previous_force_norm_ = 0.0;  // ‖ŷ‖ at the last curvature update
   double lambda_ = 0.0;
+  bool normal_factored_ = false;  // normal_ holds the factor of AᵀA + εI at the current point
   Eigen::VectorXd small_rhs_, small_work_, small_b_;
   Eigen::MatrixXd small_gram_;
   bool dual_form_ = false;       // no constraints and fewer residual rows than variables
@@ -508,7 +525,7 @@ void Solver<N>::solve(const Problem<N>& problem, VectorType& q, Summary& summary
   bool penalty_raised = false;             // no multiplier update since the last raise
   summary.initial_cost = 0.5 * current_.r.squaredNorm();
   summary.record(summary.initial_cost, mc > 0, violation);
-  linearise();
+  linearise(false);
   rho_ = 0.0;
   const bool stabilised = o.constraint_method == ConstraintMethod::sqp;
   if (mc > 0) {
@@ -599,14 +616,22 @@ void Solver<N>::solve(const Problem<N>& problem, VectorType& q, Summary& summary
   // A cost change that vanishes away from such a point does not stop the solve: the step that
   // removed that last 2·10⁻¹⁰ of ∇L changed φ ≈ 0.4 by 10⁻¹⁵, below function_tolerance — near
   // the end the gradient resolves the progress, the cost no longer does.
-  // `optimality` is that gradient once the constraints are met (∞ before: no stop test applies).
+  // `optimality()` is that gradient once the constraints are met (∞ before: no stop test
+  // applies). It costs two small factorisations and is only needed when a stop test asks, so it
+  // is computed then, once per point (the report reuses it).
   const bool least_squares_optimality = mc > 0 && stabilised;
-  const auto measure_optimality = [&] {
-    if (!least_squares_optimality) return 0.0;
-    if (violation > o.constraint_tolerance) return std::numeric_limits<double>::infinity();
-    return least_squares_multipliers();
+  double optimality_value = 0.0;
+  bool optimality_known = false;  // optimality_value belongs to the current point
+  const auto optimality = [&] {
+    if (!optimality_known) {
+      optimality_value = !least_squares_optimality ? 0.0
+                         : violation > o.constraint_tolerance
+                             ? std::numeric_limits<double>::infinity()
+                             : least_squares_multipliers();
+      optimality_known = true;
+    }
+    return optimality_value;
   };
-  double optimality = measure_optimality();
   // Returns whether the solve ends (status and message set); in SQP mode a cost change far from
   // a KKT point (`keep_going_if_not_stationary`) does not end it.
   const auto stop_on_small_change = [&](std::string_view which, std::string_view not_stationary,
@@ -614,7 +639,7 @@ void Solver<N>::solve(const Problem<N>& problem, VectorType& q, Summary& summary
     if (least_squares_optimality) {
       const double allowed = std::max(
           o.gradient_tolerance, kGradientResolution * grad_f_.template lpNorm<Eigen::Infinity>());
-      if (optimality <= allowed) {
+      if (optimality() <= allowed) {
         status = Status::converged;
         message = which;
         return true;
@@ -719,9 +744,10 @@ void Solver<N>::solve(const Problem<N>& problem, VectorType& q, Summary& summary
     // ---- accepted ---------------------------------------------------------------------------
     ++summary.accepted_steps;
     current_.swap(trial_);  // trial_ now holds the previous point
+    optimality_known = false;
     const double phi_before = phi;
     const double step_norm = (current_.q - trial_.q).norm();
-    linearise();
+    linearise(true);
     if (mc > 0) {
       if (stabilised) {
         // y⁺ = y + ρ(c_old + A_old s), the multiplier of the stabilised KKT system.
@@ -750,7 +776,6 @@ void Solver<N>::solve(const Problem<N>& problem, VectorType& q, Summary& summary
         break;
       }
     }
-    optimality = measure_optimality();
     record();
     if (violation <= o.constraint_tolerance) {
       if (std::max(predicted, std::abs(decrease)) <= o.function_tolerance * std::abs(phi_before)) {
@@ -776,7 +801,10 @@ void Solver<N>::solve(const Problem<N>& problem, VectorType& q, Summary& summary
   if (mc > 0 && stabilised) {
     // The least-squares multipliers and their Lagrangian gradient (see
     // least_squares_multipliers), the measure the cost-change and step-size stops judged.
-    summary.gradient_norm = least_squares_multipliers();
+    // Computed in the loop already if a stop test asked at this point (multipliers_ unchanged).
+    summary.gradient_norm = optimality_known && violation <= o.constraint_tolerance
+                                ? optimality_value
+                                : least_squares_multipliers();
   }
   if (mc > 0) {
     if (!stabilised) multipliers_ = y_ + rho_ * current_.c;
