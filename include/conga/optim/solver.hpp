@@ -695,7 +695,17 @@ void Solver<N>::solve(const Problem<N>& problem, VectorType& q, Summary& summary
         invalid_steps = 0;
         decrease = merit_decrease(current_, trial_);
         double ratio = predicted > 0.0 ? decrease / predicted : -1.0;
-        if (!(ratio > o.min_relative_decrease) && mc > 0 && predicted > 0.0) {
+        // Below the rounding level of φ the gain ratio is noise, while the model (built from
+        // gradients, which keep their digits) is not: such a step is taken as it is.
+        const double rounding = kRoundingLevel * std::max(std::abs(phi), 1e-300);
+        const auto at_rounding_level = [&] {
+          return !failed_since_success && predicted >= 0.0 && predicted <= rounding &&
+                 std::abs(decrease) <= rounding;
+        };
+        // A ratio that is noise is no sign of the Maratos effect either: the second-order
+        // correction (and its evaluation) is for steps the rounding rule would not take.
+        if (!(ratio > o.min_relative_decrease) && mc > 0 && predicted > 0.0 &&
+            !at_rounding_level()) {
           second_order_correction();
           if (evaluate(problem, trial_, summary)) {
             decrease = merit_decrease(current_, trial_);
@@ -704,17 +714,13 @@ void Solver<N>::solve(const Problem<N>& problem, VectorType& q, Summary& summary
             ratio = -1.0;
           }
         }
-        const double rounding = kRoundingLevel * std::max(std::abs(phi), 1e-300);
         if (ratio > o.min_relative_decrease) {
           accepted = true;
           failed_since_success = false;
           lambda_ *= std::max(o.damping_decrease_factor, 1.0 - std::pow(2.0 * ratio - 1.0, 3));
           lambda_ = std::max(lambda_, o.min_damping);
           damping_growth = o.damping_increase_factor;
-        } else if (!failed_since_success && predicted >= 0.0 && predicted <= rounding &&
-                   std::abs(decrease) <= rounding) {
-          // Below the rounding level of φ the gain ratio is noise, while the model (built from
-          // gradients, which keep their digits) is not: take the step as it is.
+        } else if (at_rounding_level()) {
           accepted = true;
         }
       } else {
