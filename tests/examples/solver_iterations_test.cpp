@@ -33,6 +33,9 @@ TEST(SqpOnTheExperiments, ReachPointConvergesInAtMostFifteenIterations) {
         dual_arm(), examples::home_configuration(), target, SolverBackend::lm, optim::Options{});
     EXPECT_TRUE(run.claim_holds()) << run.summary.brief_report();
     EXPECT_LE(run.summary.iterations, 15) << run.summary.brief_report();  // measured 12 and 14
+    // Measured 13 and 15: the start and one per iteration (no second-order correction at the
+    // rounding level, no curvature probe: the secant never shows negative curvature here).
+    EXPECT_LE(run.summary.evaluations, run.summary.iterations + 1) << run.summary.brief_report();
     // A converged solve is a KKT point: the cost-change stop asks for the least-squares
     // Lagrangian gradient. Before it did, both runs stopped one step early, at ‖∇L‖ ≈ 2e-10
     // with the other arm moved by 1.3e-10 rad (now 2e-12 / 2e-11 and 2e-13 / 5e-12 rad).
@@ -60,7 +63,9 @@ TEST(SqpOnTheExperiments, AlignAxesConvergesWithTheDefaultDamping) {
       dual_arm(), examples::home_configuration(), SolverBackend::lm, optim::Options{});
   EXPECT_TRUE(eq24.claim_holds()) << eq24.summary.brief_report();
   EXPECT_NEAR(eq24.summary.final_cost, 0.7844232677, 1e-9);
-  EXPECT_LE(eq24.summary.iterations, 95) << eq24.summary.brief_report();  // measured 71
+  // Measured 33 (48 evaluations); 71 (84) before the negative-curvature probe left the
+  // mirror-symmetric saddle at iteration 3 instead of waiting for rounding to break the symmetry.
+  EXPECT_LE(eq24.summary.iterations, 38) << eq24.summary.brief_report();
   // At a KKT point, not one step before it (then 5e-14 rad and 3e-14 m; now 4e-16 and 2e-16).
   EXPECT_LE(eq24.summary.gradient_norm, optim::Options{}.gradient_tolerance);
   EXPECT_LE(eq24.angle, 1e-14) << eq24.summary.brief_report();
@@ -68,7 +73,7 @@ TEST(SqpOnTheExperiments, AlignAxesConvergesWithTheDefaultDamping) {
   const examples::AlignAxesRun eq25 = examples::solve_level_absolute_z(
       dual_arm(), examples::tilted_start(), SolverBackend::lm, optim::Options{});
   EXPECT_TRUE(eq25.claim_holds()) << eq25.summary.brief_report();
-  EXPECT_LE(eq25.summary.iterations, 12) << eq25.summary.brief_report();  // measured 9
+  EXPECT_LE(eq25.summary.iterations, 12) << eq25.summary.brief_report();  // measured 9 (10 ev.)
   EXPECT_LE(eq25.summary.gradient_norm, optim::Options{}.gradient_tolerance);
 }
 

@@ -443,6 +443,40 @@ TEST(Solver, SqpStepSolvesTheStabilisedKktSystem) {
 
 /// Both constraint methods reach the same KKT points. (SQP is not always the faster one: it took
 /// 24 iterations against 16 on one of these.)
+TEST(Solver, NegativeCurvatureProbeLeavesASymmetricSaddle) {
+  // min ½‖q‖² s.t. y + 4x² − 1 + 2y² = 0 from q = 0: symmetric in x, so every step of the
+  // iteration keeps x = 0 exactly, where the constraint's point (0, 0.5) is a saddle (the cost
+  // along the constraint curves down in x) and (0, −1) a farther KKT point. The minima are
+  // x = ±√(5/32), y = 1/4 (multiplier −1/8), cost 7/64. The secant sees the Lagrangian curve
+  // downwards along a step, the solver probes the Hessian of φ once (2 evaluations) and steps
+  // along its negative-curvature direction (docs/math/solvers.md §4); before the probe the
+  // solve ended at (0, −1), cost ½, in 7 iterations.
+  for (const ConstraintMethod method :
+       {ConstraintMethod::sqp, ConstraintMethod::augmented_lagrangian}) {
+    SCOPED_TRACE(method == ConstraintMethod::sqp ? "sqp" : "augmented Lagrangian");
+    Problem<2> problem;
+    problem.add_residual(2, [](const Vector<2>& q, ValueRef r, JacobianRef<2>* J) {
+      r = q;
+      if (J != nullptr) J->setIdentity();
+      return true;
+    });
+    problem.add_constraint(1, [](const Vector<2>& q, ValueRef c, JacobianRef<2>* J) {
+      c[0] = q[1] + 4.0 * q[0] * q[0] - 1.0 + 2.0 * q[1] * q[1];
+      if (J != nullptr) *J << 8.0 * q[0], 1.0 + 4.0 * q[1];
+      return true;
+    });
+    Options options;
+    options.constraint_method = method;
+    Vector<2> q = Vector<2>::Zero();
+    const Summary s = solve(problem, q, options);
+    EXPECT_EQ(s.status, Status::converged) << s.brief_report();
+    EXPECT_NEAR(std::abs(q[0]), std::sqrt(5.0 / 32.0), 1e-9) << s.brief_report();
+    EXPECT_NEAR(q[1], 0.25, 1e-9) << s.brief_report();
+    EXPECT_NEAR(s.final_cost, 7.0 / 64.0, 1e-10) << s.brief_report();  // ‖c‖ ≤ 1e-10
+    EXPECT_GE(s.evaluations, s.iterations + 2) << s.brief_report();    // the probe's two
+  }
+}
+
 TEST(Solver, SqpAndAugmentedLagrangianAgree) {
   PlanarArm<3> arm{{0.7, 0.5, 0.3}, {0, 0}};
   const Vector<3> q0(0.3, 0.6, -0.4);

@@ -24,6 +24,7 @@
 ///   so the relaxation 1/ρ vanishes with the residual (superlinear, also for degenerate
 ///   constraints such as reach_point's). Otherwise the augmented-Lagrangian rules above apply.
 #include <Eigen/Core>
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -62,6 +63,16 @@ class Solver {
   /// or, for a large ∇f, this fraction of ‖∇f‖∞: at a KKT point ∇f and Aᵀŷ cancel, and their
   /// sum keeps no more than about 12 of its 16 digits (docs/math/solvers.md §6).
   static constexpr double kGradientResolution = 1e-12;
+  /// Negative-curvature probe (docs/math/solvers.md §4): forward-difference step of
+  /// the one-time Hessian of φ, relative to max(1, |qᵢ|) (≈ √ε, the usual choice).
+  static constexpr double kProbeStep = 1.5e-8;
+  /// An eigenvalue of the probed Hessian counts as negative below −this × its largest modulus
+  /// (well above the ≈ 10⁻⁸ relative error of the forward differences).
+  static constexpr double kNegativeCurvature = 1e-6;
+  /// The negative-curvature direction d is one the iteration does not explore when the
+  /// gradient has almost no component along it, |∇φᵀd| ≤ this × ‖∇φ‖ (a direction the gradient
+  /// moves along is explored by the steps themselves, and BFGS learns its curvature).
+  static constexpr double kUnexplored = 1e-3;
 
   using VectorType = Vector<N>;
   using MatrixType = Eigen::Matrix<double, N, N>;
@@ -349,7 +360,8 @@ class Solver {
       dual_rhs_.noalias() = current_.J * step_;
       return -grad_.dot(step_) - 0.5 * dual_rhs_.squaredNorm();
     }
-    work_.noalias() = model() * step_;
+    // With a negative-curvature step, by the probed Hessian of φ: K has no negative curvature.
+    work_.noalias() = (probe_active_ ? probe_hessian_ : model()) * step_;
     return -grad_.dot(step_) - 0.5 * step_.dot(work_);
   }
 
@@ -407,6 +419,76 @@ class Solver {
     step_ = trial_.q - current_.q;
   }
 
+  /// The one negative-curvature probe of a solve (docs/math/solvers.md §4): the Hessian of φ at
+  /// the current point by forward differences of ∇φ = Jᵀr̃ + Aᵀ(y + ρc) at fixed (y, ρ), n
+  /// evaluations (counted, into trial_, which is free here), over the free variables. If it has
+  /// a clearly negative eigenvalue whose eigenvector d the gradient does not move along, d is
+  /// kept (unit length, held variables zero) and added to the steps from this point
+  /// (add_negative_curvature_step) with the probed Hessian as the model. Returns whether it was.
+  bool probe_curvature(const Problem<N>& problem, Summary& summary) {
+    probe_allowed_ = false;  // once per solve
+    const Eigen::Index n = current_.q.size();
+    for (Eigen::Index j = 0; j < n; ++j) {
+      if (is_held(j, grad_[j])) {
+        probe_hessian_.col(j).setZero();
+        continue;
+      }
+      double h = kProbeStep * std::max(1.0, std::abs(current_.q[j]));
+      if (current_.q[j] + h > (*upper_)[j]) h = -h;
+      trial_.q = current_.q;
+      trial_.q[j] += h;
+      if (!evaluate(problem, trial_, summary)) return false;
+      work_.noalias() = trial_.J.transpose() * trial_.r;
+      force_ = y_ + rho_ * trial_.c;
+      work_.noalias() += trial_.A.transpose() * force_;
+      probe_hessian_.col(j) = (work_ - grad_) / h;
+    }
+    force_ = y_ + rho_ * current_.c;  // as combine() left it
+    probe_hessian_ = (0.5 * (probe_hessian_ + probe_hessian_.transpose())).eval();
+    const double largest = probe_hessian_.cwiseAbs().maxCoeff();
+    if (!(largest > 0.0) || !std::isfinite(largest)) return false;
+    for (Eigen::Index i = 0; i < n; ++i) {
+      if (!is_held(i, grad_[i])) continue;
+      probe_hessian_.row(i).setZero();
+      probe_hessian_.col(i).setZero();
+      probe_hessian_(i, i) = largest;  // positive: never the lowest eigenvalue
+    }
+    eigen_.compute(probe_hessian_);
+    if (eigen_.info() != Eigen::Success) return false;
+    if (!(eigen_.eigenvalues()[0] <
+          -kNegativeCurvature * eigen_.eigenvalues().cwiseAbs().maxCoeff()))
+      return false;
+    probe_direction_ = eigen_.eigenvectors().col(0);
+    for (Eigen::Index i = 0; i < n; ++i)
+      if (is_held(i, grad_[i])) probe_direction_[i] = 0.0;
+    const double length = probe_direction_.norm();
+    if (!(length > 0.0)) return false;
+    probe_direction_ /= length;
+    const double slope = grad_.dot(probe_direction_);
+    const double gradient_norm = grad_.norm();
+    if (std::abs(slope) > kUnexplored * gradient_norm) return false;
+    // Downhill if the slope is more than the differences' noise; else ±d are equally good (a
+    // symmetric saddle) and the sign is fixed by the largest component, so that the choice does
+    // not depend on the last bits of the slope.
+    Eigen::Index largest_component = 0;
+    probe_direction_.cwiseAbs().maxCoeff(&largest_component);
+    const bool flip = std::abs(slope) > 1e-6 * gradient_norm
+                          ? slope > 0.0
+                          : probe_direction_[largest_component] < 0.0;
+    if (flip) probe_direction_ = -probe_direction_;
+    return true;
+  }
+
+  /// s ← Π(q + s + τd) − q with τ = ‖s‖: along d the model is unbounded below, and the length of
+  /// the damped step is the trust region λ currently grants (a rejection shrinks both).
+  void add_negative_curvature_step() {
+    const double tau = step_.norm();
+    for (Eigen::Index i = 0; i < step_.size(); ++i)
+      trial_.q[i] = std::clamp(current_.q[i] + step_[i] + tau * probe_direction_[i], (*lower_)[i],
+                               (*upper_)[i]);
+    step_ = trial_.q - current_.q;
+  }
+
   /// Structured BFGS update of S after an accepted step (trial_ holds the previous point):
   /// B = JᵀJ_new + S must map s = q_new − q_old to JᵀJ_new s + (A_new − A_old)ᵀŷ, the change of
   /// the constraint forces ŷ = y + ρc_new. Powell's damping keeps B positive definite.
@@ -425,6 +507,10 @@ class Solver {
     bs_.noalias() = model_ * step_;
     const double sbs = step_.dot(bs_);
     double sy = step_.dot(secant_);
+    // The Lagrangian curves downwards along the step: B (kept positive definite) cannot model
+    // that, and what it cannot model along this step it cannot see elsewhere either — time for
+    // the one curvature probe of the solve (docs/math/solvers.md §4).
+    if (sy < 0.0 && probe_allowed_) probe_due_ = true;
     if (!(sbs > 0.0)) return;
     if (sy < 0.2 * sbs) {
       const double theta = 0.8 * sbs / (sbs - sy);
@@ -454,9 +540,14 @@ class Solver {
   const VectorType* lower_ = nullptr;
   const VectorType* upper_ = nullptr;
   Point current_, trial_;
-  MatrixType JtJ_, AtA_, S_, model_, system_, normal_;
+  MatrixType JtJ_, AtA_, S_, model_, system_, normal_, probe_hessian_;
   VectorType grad_f_, grad_, rhs_, step_, fixed_step_, work_, secant_, bs_, damping_,
-      lagrangian_gradient_;
+      lagrangian_gradient_, probe_direction_;
+  Eigen::SelfAdjointEigenSolver<MatrixType> eigen_;
+  Eigen::Index eigen_size_ = -1;  // the size eigen_ was set up for
+  bool probe_allowed_ = false;    // constrained, and no probe yet in this solve
+  bool probe_due_ = false;        // the secant showed negative curvature: probe before the step
+  bool probe_active_ = false;     // probe_direction_ joins the steps from the current point
   Eigen::Matrix<bool, N, 1> held_;
   Eigen::VectorXd y_, force_, multipliers_;
   double rho_ = 0.0;
@@ -488,10 +579,17 @@ void Solver<N>::solve(const Problem<N>& problem, VectorType& q, Summary& summary
   // ---- workspace: allocates only when the shape changes ---------------------------------------
   current_.resize(n, mr, mc);
   trial_.resize(n, mr, mc);
-  for (MatrixType* m : {&JtJ_, &AtA_, &S_, &model_, &system_, &normal_}) m->resize(n, n);
+  for (MatrixType* m : {&JtJ_, &AtA_, &S_, &model_, &system_, &normal_, &probe_hessian_})
+    m->resize(n, n);
   for (VectorType* v : {&grad_f_, &grad_, &rhs_, &step_, &fixed_step_, &work_, &secant_, &bs_,
-                        &damping_, &lagrangian_gradient_})
+                        &damping_, &lagrangian_gradient_, &probe_direction_})
     v->resize(n);
+  if constexpr (N == Eigen::Dynamic) {  // fixed sizes need no set-up
+    if (eigen_size_ != n) {
+      eigen_ = Eigen::SelfAdjointEigenSolver<MatrixType>(n);
+      eigen_size_ = n;
+    }
+  }
   held_.resize(n);
   y_.resize(mc);
   force_.resize(mc);
@@ -514,6 +612,7 @@ void Solver<N>::solve(const Problem<N>& problem, VectorType& q, Summary& summary
   q = current_.q;
   y_.setZero();
   S_.setZero();
+  probe_due_ = probe_active_ = false;
   previous_force_norm_ = 0.0;
   lambda_ = o.initial_damping;
   double damping_growth = o.damping_increase_factor;
@@ -528,6 +627,7 @@ void Solver<N>::solve(const Problem<N>& problem, VectorType& q, Summary& summary
   linearise(false);
   rho_ = 0.0;
   const bool stabilised = o.constraint_method == ConstraintMethod::sqp;
+  probe_allowed_ = mc > 0;
   if (mc > 0) {
     // ρ₀ balances ρAᵀA against JᵀJ (10:1), so that the first steps trade cost against violation
     // instead of jumping to the nearest feasible point of the linearisation.
@@ -682,7 +782,12 @@ void Solver<N>::solve(const Problem<N>& problem, VectorType& q, Summary& summary
     bool accepted = false;
     double decrease = 0.0;
     double predicted = 0.0;
+    if (probe_due_) {
+      probe_due_ = false;
+      probe_active_ = probe_curvature(problem, summary);
+    }
     if (compute_step()) {
+      if (probe_active_) add_negative_curvature_step();
       // Decrease of φ predicted by the undamped model ½sᵀKs + ∇φᵀs for the projected step.
       predicted = predicted_decrease();
       // A vanishing step ends the solve, unless it only vanishes because trial points kept
@@ -751,6 +856,7 @@ void Solver<N>::solve(const Problem<N>& problem, VectorType& q, Summary& summary
     ++summary.accepted_steps;
     current_.swap(trial_);  // trial_ now holds the previous point
     optimality_known = false;
+    probe_active_ = false;  // the probe belonged to the previous point
     const double phi_before = phi;
     const double step_norm = (current_.q - trial_.q).norm();
     linearise(true);
