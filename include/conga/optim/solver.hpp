@@ -24,7 +24,6 @@
 ///   so the relaxation 1/ρ vanishes with the residual (superlinear, also for degenerate
 ///   constraints such as reach_point's). Otherwise the augmented-Lagrangian rules above apply.
 #include <Eigen/Core>
-#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -32,6 +31,7 @@
 #include <string_view>
 
 #include "conga/common/detail/cholesky.hpp"
+#include "conga/common/detail/symmetric_eigen.hpp"
 #include "conga/optim/options.hpp"
 #include "conga/optim/problem.hpp"
 #include "conga/optim/summary.hpp"
@@ -453,12 +453,13 @@ class Solver {
       probe_hessian_.col(i).setZero();
       probe_hessian_(i, i) = largest;  // positive: never the lowest eigenvalue
     }
-    eigen_.compute(probe_hessian_);
-    if (eigen_.info() != Eigen::Success) return false;
-    if (!(eigen_.eigenvalues()[0] <
-          -kNegativeCurvature * eigen_.eigenvalues().cwiseAbs().maxCoeff()))
+    probe_spectrum_ = probe_hessian_;
+    if (!conga::detail::symmetric_eigen_in_place(probe_spectrum_, probe_vectors_)) return false;
+    Eigen::Index lowest = 0;
+    const double lowest_value = probe_spectrum_.diagonal().minCoeff(&lowest);
+    if (!(lowest_value < -kNegativeCurvature * probe_spectrum_.diagonal().cwiseAbs().maxCoeff()))
       return false;
-    probe_direction_ = eigen_.eigenvectors().col(0);
+    probe_direction_ = probe_vectors_.col(lowest);
     for (Eigen::Index i = 0; i < n; ++i)
       if (is_held(i, grad_[i])) probe_direction_[i] = 0.0;
     const double length = probe_direction_.norm();
@@ -541,13 +542,12 @@ class Solver {
   const VectorType* upper_ = nullptr;
   Point current_, trial_;
   MatrixType JtJ_, AtA_, S_, model_, system_, normal_, probe_hessian_;
+  MatrixType probe_spectrum_, probe_vectors_;  // the probed Hessian diagonalised, its eigenvectors
   VectorType grad_f_, grad_, rhs_, step_, fixed_step_, work_, secant_, bs_, damping_,
       lagrangian_gradient_, probe_direction_;
-  Eigen::SelfAdjointEigenSolver<MatrixType> eigen_;
-  Eigen::Index eigen_size_ = -1;  // the size eigen_ was set up for
-  bool probe_allowed_ = false;    // constrained, and no probe yet in this solve
-  bool probe_due_ = false;        // the secant showed negative curvature: probe before the step
-  bool probe_active_ = false;     // probe_direction_ joins the steps from the current point
+  bool probe_allowed_ = false;  // constrained, and no probe yet in this solve
+  bool probe_due_ = false;      // the secant showed negative curvature: probe before the step
+  bool probe_active_ = false;   // probe_direction_ joins the steps from the current point
   Eigen::Matrix<bool, N, 1> held_;
   Eigen::VectorXd y_, force_, multipliers_;
   double rho_ = 0.0;
@@ -579,17 +579,12 @@ void Solver<N>::solve(const Problem<N>& problem, VectorType& q, Summary& summary
   // ---- workspace: allocates only when the shape changes ---------------------------------------
   current_.resize(n, mr, mc);
   trial_.resize(n, mr, mc);
-  for (MatrixType* m : {&JtJ_, &AtA_, &S_, &model_, &system_, &normal_, &probe_hessian_})
+  for (MatrixType* m : {&JtJ_, &AtA_, &S_, &model_, &system_, &normal_, &probe_hessian_,
+                        &probe_spectrum_, &probe_vectors_})
     m->resize(n, n);
   for (VectorType* v : {&grad_f_, &grad_, &rhs_, &step_, &fixed_step_, &work_, &secant_, &bs_,
                         &damping_, &lagrangian_gradient_, &probe_direction_})
     v->resize(n);
-  if constexpr (N == Eigen::Dynamic) {  // fixed sizes need no set-up
-    if (eigen_size_ != n) {
-      eigen_ = Eigen::SelfAdjointEigenSolver<MatrixType>(n);
-      eigen_size_ = n;
-    }
-  }
   held_.resize(n);
   y_.resize(mc);
   force_.resize(mc);
