@@ -264,6 +264,7 @@ class Solver {
       held_[i] = is_held(i, grad_[i]);
       fixed_step_[i] = 0.0;
     }
+    step_clamped_ = false;
     // Each pass solves for the free variables with the held ones at fixed_step_; a free
     // variable the projection clamps is held at its bound and the system solved again.
     for (int pass = 0; pass <= n; ++pass) {
@@ -292,6 +293,7 @@ class Solver {
           held_[i] = true;
           fixed_step_[i] = bounded - current_.q[i];
           clamped = true;
+          step_clamped_ = true;
         }
       }
       if (!clamped) break;
@@ -317,6 +319,7 @@ class Solver {
       held_[i] = is_held(i, grad_[i]);
       fixed_step_[i] = 0.0;
     }
+    step_clamped_ = false;
     for (int pass = 0; pass <= n; ++pass) {
       const Eigen::Index m = J.rows();
       dual_system_.setIdentity();
@@ -345,6 +348,7 @@ class Solver {
           held_[i] = true;
           fixed_step_[i] = bounded - current_.q[i];
           clamped = true;
+          step_clamped_ = true;
         }
       }
       if (!clamped) break;
@@ -553,6 +557,7 @@ class Solver {
   double rho_ = 0.0;
   double previous_force_norm_ = 0.0;  // ‖ŷ‖ at the last curvature update
   double lambda_ = 0.0;
+  bool step_clamped_ = false;  // the last step's projection held a variable the gradient left free
   bool normal_factored_ = false;  // normal_ holds the factor of AᵀA + εI at the current point
   Eigen::VectorXd small_rhs_, small_work_, small_b_;
   Eigen::MatrixXd small_gram_;
@@ -727,8 +732,19 @@ void Solver<N>::solve(const Problem<N>& problem, VectorType& q, Summary& summary
     }
     return optimality_value;
   };
+  // The projected gradient below which a vanishing step or cost change counts as stationary
+  // (outside SQP mode): start_stationarity, and with constraints at least ρ‖Aᵀc‖∞.
+  const auto stationarity_allowance = [&] {
+    double allowed = start_stationarity;
+    if (mc > 0) {
+      work_.noalias() = current_.A.transpose() * current_.c;
+      allowed = std::max(allowed, rho_ * work_.template lpNorm<Eigen::Infinity>());
+    }
+    return allowed;
+  };
   // Returns whether the solve ends (status and message set); in SQP mode a cost change far from
-  // a KKT point (`keep_going_if_not_stationary`) does not end it.
+  // a KKT point (`keep_going_if_not_stationary`) does not end it, nor outside it one whose step
+  // the projection clamped (see vanished_at_the_bounds below): a small λ then says nothing.
   const auto stop_on_small_change = [&](std::string_view which, std::string_view not_stationary,
                                         bool keep_going_if_not_stationary = false) {
     if (least_squares_optimality) {
@@ -744,12 +760,9 @@ void Solver<N>::solve(const Problem<N>& problem, VectorType& q, Summary& summary
       message = not_stationary;
       return true;
     }
-    double allowed = start_stationarity;
-    if (mc > 0) {
-      work_.noalias() = current_.A.transpose() * current_.c;
-      allowed = std::max(allowed, rho_ * work_.template lpNorm<Eigen::Infinity>());
-    }
-    if (lambda_ <= kUndampedDamping || projected_norm(current_.q, grad_) <= allowed) {
+    const bool stationary = projected_norm(current_.q, grad_) <= stationarity_allowance();
+    if (!stationary && step_clamped_ && keep_going_if_not_stationary) return false;
+    if (stationary || (lambda_ <= kUndampedDamping && !step_clamped_)) {
       status = Status::converged;
       message = which;
     } else {
@@ -787,11 +800,25 @@ void Solver<N>::solve(const Problem<N>& problem, VectorType& q, Summary& summary
       predicted = predicted_decrease();
       // A vanishing step ends the solve, unless it only vanishes because trial points kept
       // failing to evaluate (then the damping, not convergence, made it small).
+      // Nor does it end the solve when the projection made it vanish away from a KKT point:
+      // variables that the gradient test left free (−∇ points into the box) were clamped because
+      // the damped Newton step pushes them out, and the reduced step of the others is then ~0.
+      // (A bounded planar reach stopped so, "converged" with a projected gradient of 0.2.) That
+      // step is rejected instead: a larger λ turns it towards the scaled gradient, which moves
+      // those variables inwards. SQP mode's stop tests measure optimality themselves.
+      bool vanished_at_the_bounds = false;
       if (feasible && !failed_since_success && small_step(step_.norm())) {
-        stop_on_small_step();
-        break;
+        if (step_clamped_ && !least_squares_optimality &&
+            projected_norm(current_.q, grad_) > stationarity_allowance()) {
+          vanished_at_the_bounds = true;
+        } else {
+          stop_on_small_step();
+          break;
+        }
       }
-      if (evaluate(problem, trial_, summary)) {
+      if (vanished_at_the_bounds) {
+        // rejected below
+      } else if (evaluate(problem, trial_, summary)) {
         invalid_steps = 0;
         decrease = merit_decrease(current_, trial_);
         double ratio = predicted > 0.0 ? decrease / predicted : -1.0;
