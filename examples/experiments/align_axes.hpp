@@ -88,10 +88,11 @@ Line<double> end_effector_z_axis();
 Configuration tilted_start();
 
 /// Solver settings of experiment C: the defaults (SQP mode, λ₀ = 1e-4) with a budget of 300
-/// iterations instead of 100 (eq. 24 takes ≈ 70: its path passes a near-stationary point of a
-/// farther solution branch, cost ≈ 1.9, before it reaches the nearest one, cost 0.784). The
-/// augmented-Lagrangian mode needed λ₀ = 1 here (with undamped first steps it ended on the
-/// farther branch) and 90 iterations.
+/// iterations instead of 100. eq. 24 takes 33: its mirror-symmetric path heads for a saddle of a
+/// farther solution branch (cost ≈ 1.9) until the solver's negative-curvature probe leaves it at
+/// iteration 3 for the nearest solution, cost 0.784 (71 iterations before the probe;
+/// docs/math/solvers.md §4). The augmented-Lagrangian mode needs λ₀ = 1 here (with undamped first
+/// steps it ends on the farther branch) and 65 iterations.
 optim::Options align_axes_options();
 
 /// eq. 24 from q0: the end effectors' x axes become one line.
