@@ -26,7 +26,7 @@ namespace detail {
 ///   x = −2 (m7 (m1, m2, m3) + m0 (m4, m5, m6) + (m4, m5, m6) × (m1, m2, m3))   (e1, e2, e3),
 ///   e0: m0² + m1² + m2² + m3²,   e∞: 2 (m4² + m5² + m6² + m7²):
 /// the same polynomial as the two geometric products, in 25 multiplications instead of about
-/// 100 (the e∞ part is ½|x|² for a unit motor). docs/math/cdts.md §3.
+/// 100 (the e∞ part is ½|x|² for a unit motor). docs/math/cdts.md §5.1.
 template <class T>
 [[nodiscard]] Point<T> origin_sandwich(const Motor<T>& M) {
   const T &m0 = M[0], &m1 = M[1], &m2 = M[2], &m3 = M[3];
