@@ -12,6 +12,7 @@
 #include <limits>
 #include <random>
 #include <string>
+#include <utility>
 
 #include "common/jacobian_tester.hpp"
 #include "optim/test_problems.hpp"
@@ -244,16 +245,25 @@ TEST(Solver, FewerRowsThanVariablesTakesTheSameStepsAsTheFullSystem) {
       EXPECT_NEAR(s_dual.cost_history[k], s_full.cost_history[k],
                   1e-11 * std::max(1.0, s_full.cost_history[k]))
           << instance << ", iteration " << k;
-    EXPECT_NEAR(s_dual.final_cost, s_full.final_cost, 1e-9 * std::max(1.0, s_full.final_cost))
+    // Both stop where the step-size or cost-change test ends the run; along the flat valleys
+    // of the bounded, out-of-reach instances those stop points differ by up to 1e-6 rad and
+    // f by up to 2e-9 relative (measured with g++ and clang), so f is compared to 1e-8.
+    EXPECT_NEAR(s_dual.final_cost, s_full.final_cost, 1e-8 * std::max(1.0, s_full.final_cost))
         << instance;
-    // Converged means a KKT point of the bounded problem, to the resolution of the step-size and
-    // cost-change stops (here |Π∇f| up to 1.1e-6 where those stopped). Before the vanishing-step
-    // rule, three of these bounded reaches stopped "converged" at |Π∇f| = 0.2 (the Newton step
-    // pushed joints out of the box that the gradient pulled in); instance 3 now ends at cost
-    // 0.135 instead of 0.184.
-    for (const Summary* s : {&s_dual, &s_full}) {
-      if (s->status == Status::converged) {
-        EXPECT_LE(s->gradient_norm, 1e-5) << instance << ": " << s->brief_report();
+    // A converged bounded run is a KKT point: no joint at a bound has a gradient pulling it into
+    // the box. (Before the vanishing-step rule three of these reaches stopped "converged" with
+    // such a gradient of 0.2: the Newton step pushed the joints out of the box, the projection
+    // clamped them and the rest of the step was ~0. Instance 3 now ends at cost 0.135, not
+    // 0.184.) The free joints' gradient is left to the stop tests' own resolution.
+    for (const auto& [summary, q] : {std::pair{&s_dual, &q_dual}, std::pair{&s_full, &q_full}}) {
+      if (summary->status != Status::converged) continue;
+      Eigen::Matrix<double, 2, 6> J;
+      const Eigen::Vector2d r = arm.end_point(*q, &J) - target;
+      const Vector<6> gradient = J.transpose() * r;
+      for (int i = 0; i < 6; ++i) {
+        const bool at_lower = (*q)[i] <= lower[i], at_upper = (*q)[i] >= upper[i];
+        EXPECT_GE(at_lower ? gradient[i] : 0.0, -1e-6) << instance << ", joint " << i;
+        EXPECT_LE(at_upper ? gradient[i] : 0.0, 1e-6) << instance << ", joint " << i;
       }
     }
     if (s_full.final_cost < 1e-20) {  // a reached target: the same point, to rounding

@@ -284,22 +284,29 @@ class Solver {
       for (int i = 0; i < n; ++i)
         if (held_[i]) rhs_[i] = fixed_step_[i];
       conga::detail::cholesky_solve_in_place(system_, rhs_);
-      bool clamped = false;
-      for (int i = 0; i < n; ++i) {
-        const double target = current_.q[i] + rhs_[i];
-        const double bounded = std::clamp(target, (*lower_)[i], (*upper_)[i]);
-        trial_.q[i] = bounded;
-        if (!held_[i] && bounded != target) {
-          held_[i] = true;
-          fixed_step_[i] = bounded - current_.q[i];
-          clamped = true;
-          step_clamped_ = true;
-        }
-      }
-      if (!clamped) break;
+      if (!project_trial_point()) break;
     }
     step_ = trial_.q - current_.q;
     return step_.allFinite();
+  }
+
+  /// trial_.q = Π(q + rhs_) for the step rhs_ of one pass; a free variable the projection clamps
+  /// is held at its bound from now (fixed_step_). Returns whether any was: then the pass is
+  /// solved again with it on the right-hand side.
+  bool project_trial_point() {
+    bool clamped = false;
+    for (Eigen::Index i = 0; i < current_.q.size(); ++i) {
+      const double target = current_.q[i] + rhs_[i];
+      const double bounded = std::clamp(target, (*lower_)[i], (*upper_)[i]);
+      trial_.q[i] = bounded;
+      if (!held_[i] && bounded != target) {
+        held_[i] = true;
+        fixed_step_[i] = bounded - current_.q[i];
+        clamped = true;
+        step_clamped_ = true;
+      }
+    }
+    return clamped;
   }
 
   /// compute_damped_step for a problem without constraints whose residual has fewer rows m than
@@ -338,20 +345,8 @@ class Solver {
       conga::detail::cholesky_solve_in_place(dual_system_, dual_rhs_,
                                              dual_inverse_diagonal_.data());
       rhs_.noalias() = J.transpose() * dual_rhs_;
-      bool clamped = false;
-      for (int i = 0; i < n; ++i) {
-        const double step = held_[i] ? fixed_step_[i] : -work_[i] * rhs_[i];
-        const double target = current_.q[i] + step;
-        const double bounded = std::clamp(target, (*lower_)[i], (*upper_)[i]);
-        trial_.q[i] = bounded;
-        if (!held_[i] && bounded != target) {
-          held_[i] = true;
-          fixed_step_[i] = bounded - current_.q[i];
-          clamped = true;
-          step_clamped_ = true;
-        }
-      }
-      if (!clamped) break;
+      for (int i = 0; i < n; ++i) rhs_[i] = held_[i] ? fixed_step_[i] : -work_[i] * rhs_[i];
+      if (!project_trial_point()) break;
     }
     step_ = trial_.q - current_.q;
     return step_.allFinite();
