@@ -16,6 +16,7 @@
 #include "conga/algebra/versor.hpp"
 #include "conga/cdts/jacobian_products.hpp"
 #include "conga/cdts/types.hpp"
+#include "conga/kinematics/motor_parts.hpp"
 
 namespace conga::cdts {
 
@@ -26,16 +27,13 @@ namespace detail {
 ///   x = −2 (m7 (m1, m2, m3) + m0 (m4, m5, m6) + (m4, m5, m6) × (m1, m2, m3))   (e1, e2, e3),
 ///   e0: m0² + m1² + m2² + m3²,   e∞: 2 (m4² + m5² + m6² + m7²):
 /// the same polynomial as the two geometric products, in 25 multiplications instead of about
-/// 100 (the e∞ part is ½|x|² for a unit motor). docs/math/cdts.md §5.1.
+/// 100. x is the kinematics' translation_of(M) (the translation of a unit motor, for which the
+/// e∞ part is ½|x|²). docs/math/cdts.md §5.1.
 template <class T>
 [[nodiscard]] Point<T> origin_sandwich(const Motor<T>& M) {
-  const T &m0 = M[0], &m1 = M[1], &m2 = M[2], &m3 = M[3];
-  const T &m4 = M[4], &m5 = M[5], &m6 = M[6], &m7 = M[7];
-  return Point<T>{{T(-2) * (m7 * m1 + m0 * m4 + m5 * m3 - m6 * m2),
-                   T(-2) * (m7 * m2 + m0 * m5 + m6 * m1 - m4 * m3),
-                   T(-2) * (m7 * m3 + m0 * m6 + m4 * m2 - m5 * m1),
-                   m0 * m0 + m1 * m1 + m2 * m2 + m3 * m3,
-                   T(2) * (m4 * m4 + m5 * m5 + m6 * m6 + m7 * m7)}};
+  const Eigen::Matrix<T, 3, 1> x = conga::detail::translation_of(M);
+  return Point<T>{{x[0], x[1], x[2], M[0] * M[0] + M[1] * M[1] + M[2] * M[2] + M[3] * M[3],
+                   T(2) * (M[4] * M[4] + M[5] * M[5] + M[6] * M[6] + M[7] * M[7])}};
 }
 
 /// ∂(M e0 M̃)/∂M, the 5 × 8 matrix of the differential of origin_sandwich (rows e1, e2, e3, e0,
