@@ -165,18 +165,15 @@ class Residual {
       // gets the products of a fixed-size matrix, which Eigen unrolls and vectorises; into the
       // block itself they ran coefficient by coefficient (the Jacobian of reach_plane's residual
       // took 70 ns instead of 15).
-      if (J_r_q == nullptr) {
-        self.evaluate(ws, r, static_cast<JacobianOut*>(nullptr));
-        return r.allFinite();
+      if (J_r_q != nullptr) {
+        Eigen::Matrix<T, Derived::rows_at_compile_time, joints_at_compile_time> jacobian;
+        self.evaluate(ws, r, &jacobian);
+        *J_r_q = jacobian;
+        return r.allFinite() && jacobian.allFinite();
       }
-      Eigen::Matrix<T, Derived::rows_at_compile_time, joints_at_compile_time> jacobian;
-      self.evaluate(ws, r, &jacobian);
-      *J_r_q = jacobian;
-      return r.allFinite() && jacobian.allFinite();
-    } else {
-      self.evaluate(ws, r, J_r_q);
-      return r.allFinite() && detail::finite(J_r_q);
     }
+    self.evaluate(ws, r, J_r_q);
+    return r.allFinite() && detail::finite(J_r_q);
   }
 
  private:
