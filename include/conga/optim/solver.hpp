@@ -245,7 +245,6 @@ class Solver {
   /// compute_step with the current K and λ; false if K + λD′ does not factor.
   bool compute_damped_step() {
     const int n = static_cast<int>(current_.q.size());
-    const Options& o = options_;
     // K = JᵀJ + S + ρAᵀA. Damping scaling D′ = diag(JᵀJ + S) (clamped, and at least
     // min_relative_diagonal of its largest entry) + ρAᵀA: the feasibility part of the step is
     // damped through ρAᵀA itself, not through its diagonal, which would also damp the directions
@@ -257,14 +256,7 @@ class Solver {
     } else {
       for (int i = 0; i < n; ++i) damping_[i] = std::abs(JtJ_(i, i));
     }
-    const double floor = o.min_relative_diagonal * damping_.maxCoeff();
-    for (int i = 0; i < n; ++i)
-      damping_[i] = std::clamp(std::max(damping_[i], floor), o.min_diagonal, o.max_diagonal);
-    for (int i = 0; i < n; ++i) {
-      held_[i] = is_held(i, grad_[i]);
-      fixed_step_[i] = 0.0;
-    }
-    step_clamped_ = false;
+    start_passes();
     // Each pass solves for the free variables with the held ones at fixed_step_; a free
     // variable the projection clamps is held at its bound and the system solved again.
     for (int pass = 0; pass <= n; ++pass) {
@@ -288,6 +280,19 @@ class Solver {
     }
     step_ = trial_.q - current_.q;
     return step_.allFinite();
+  }
+
+  /// Before the passes of either step form: damping_ (holding diag(JᵀJ + S) or the columns'
+  /// squared norms) clamped into D′, the held variables from the gradient, no fixed steps yet.
+  void start_passes() {
+    const Options& o = options_;
+    const double floor = o.min_relative_diagonal * damping_.maxCoeff();
+    for (Eigen::Index i = 0; i < damping_.size(); ++i) {
+      damping_[i] = std::clamp(std::max(damping_[i], floor), o.min_diagonal, o.max_diagonal);
+      held_[i] = is_held(i, grad_[i]);
+      fixed_step_[i] = 0.0;
+    }
+    step_clamped_ = false;
   }
 
   /// trial_.q = Π(q + rhs_) for the step rhs_ of one pass; a free variable the projection clamps
@@ -317,18 +322,11 @@ class Solver {
   /// −J_Fᵀ(r̃ + J_H s_H). JᵀJ is never formed: D′ is the columns' squared norms.
   bool compute_dual_step() {
     const int n = static_cast<int>(current_.q.size());
-    const Options& o = options_;
     const JacobianType& J = current_.J;
     for (int i = 0; i < n; ++i) damping_[i] = J.col(i).squaredNorm();
-    const double floor = o.min_relative_diagonal * damping_.maxCoeff();
-    for (int i = 0; i < n; ++i) {
-      damping_[i] = std::clamp(std::max(damping_[i], floor), o.min_diagonal, o.max_diagonal);
-      held_[i] = is_held(i, grad_[i]);
-      fixed_step_[i] = 0.0;
-    }
-    step_clamped_ = false;
+    start_passes();
+    const Eigen::Index m = J.rows();
     for (int pass = 0; pass <= n; ++pass) {
-      const Eigen::Index m = J.rows();
       dual_system_.setIdentity();
       for (int i = 0; i < n; ++i) {
         work_[i] = held_[i] ? 0.0 : 1.0 / (lambda_ * damping_[i]);
