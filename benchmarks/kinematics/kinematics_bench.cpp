@@ -213,8 +213,10 @@ void conga_batch_fk_analytic_jacobian(benchmark::State& state) {
 }
 BENCHMARK(conga_batch_fk_analytic_jacobian);
 
-void conga_batch_fk_geometric_jacobian(benchmark::State& state) {
-  const conga::ChainBatch<7> batch(conga::robots::franka_panda());
+/// FK + world-aligned geometric Jacobians of the 64 configurations, W per pack.
+template <int W>
+void batch_fk_geometric_jacobian(benchmark::State& state) {
+  const conga::ChainBatch<7, W> batch(conga::robots::franka_panda());
   BatchArrays a;
   for (auto _ : state) {
     batch.end_effector(a.Q.data(), 0, kConfigurations, a.motors.data(), a.jacobians.data(),
@@ -225,19 +227,12 @@ void conga_batch_fk_geometric_jacobian(benchmark::State& state) {
   }
   set_configuration_counter(state);
 }
+void conga_batch_fk_geometric_jacobian(benchmark::State& state) {
+  batch_fk_geometric_jacobian<conga::native_lanes>(state);
+}
 BENCHMARK(conga_batch_fk_geometric_jacobian);
-
 void conga_batch4_fk_geometric_jacobian(benchmark::State& state) {
-  const conga::ChainBatch<7, 4> batch(conga::robots::franka_panda());
-  BatchArrays a;
-  for (auto _ : state) {
-    batch.end_effector(a.Q.data(), 0, kConfigurations, a.motors.data(), a.jacobians.data(),
-                       conga::JacobianFrame::world_aligned);
-    benchmark::DoNotOptimize(a.motors.data());
-    benchmark::DoNotOptimize(a.jacobians.data());
-    benchmark::ClobberMemory();
-  }
-  set_configuration_counter(state);
+  batch_fk_geometric_jacobian<4>(state);
 }
 BENCHMARK(conga_batch4_fk_geometric_jacobian);
 
