@@ -17,6 +17,15 @@ if(CONGA_IS_TOP_LEVEL AND NOT DEFINED CMAKE_CXX_EXTENSIONS)
   set(CMAKE_CXX_EXTENSIONS OFF)
 endif()
 
+# g++ collects the garbage of its own heap from 128 MB on and again at every doubling; a test
+# translation unit of ours allocates about 2 GB, and those collections were 15 % of its compile
+# time (tests/optim/solver_test.cpp: 62.6 -> 52.6 s of CPU, the object file bit for bit the same,
+# peak memory 2.0 -> 2.5 GB). Our own targets only; a consumer's flags are the consumer's.
+option(CONGA_GCC_LARGE_HEAP "Let g++ grow its heap to 1 GB before collecting (faster builds)" ON)
+if(CONGA_IS_TOP_LEVEL AND CONGA_GCC_LARGE_HEAP AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  add_compile_options(--param=ggc-min-expand=400 --param=ggc-min-heapsize=1048576)
+endif()
+
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")

@@ -11,6 +11,10 @@ endif()
 
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+# g++'s garbage collection, as for conga's own targets (CMakeLists.txt, CONGA_GCC_LARGE_HEAP).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  add_compile_options(--param=ggc-min-expand=400 --param=ggc-min-heapsize=1048576)
+endif()
 set(CONGA_BUILD_TESTS OFF CACHE BOOL "" FORCE)
 set(CONGA_BUILD_EXAMPLES OFF CACHE BOOL "" FORCE)
 set(CONGA_BUILD_BENCHMARKS OFF CACHE BOOL "" FORCE)

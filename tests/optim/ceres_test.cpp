@@ -13,6 +13,7 @@
 #include <string>
 
 #include "conga/optim/solver.hpp"
+#include "optim/small_solvers.hpp"
 #include "optim/test_problems.hpp"
 
 namespace conga::optim {

@@ -10,6 +10,7 @@
 
 #include "common/jacobian_tester.hpp"
 #include "conga/optim/solver.hpp"
+#include "optim/small_solvers.hpp"
 
 namespace conga::optim {
 namespace {

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "conga/optim/solver.hpp"
+#include "optim/small_solvers.hpp"
 
 namespace conga::optim {
 namespace options_test {  // named: compiled with the module's other tests

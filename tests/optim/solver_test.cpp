@@ -15,6 +15,7 @@
 #include <utility>
 
 #include "common/jacobian_tester.hpp"
+#include "optim/small_solvers.hpp"
 #include "optim/test_problems.hpp"
 
 namespace conga::optim {
