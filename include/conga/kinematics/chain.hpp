@@ -293,14 +293,14 @@ class Chain {
   /// memory.
   CONGA_KINEMATICS_ALWAYS_INLINE Motor<T> joint_step(
       const Motor<T>& P, int i, const T& qi, const T& sin_half, const T& cos_half) const;
-  /// The forward pass: returns M(q); fills link motors and/or screws (6×N column-major) when the
-  /// pointers are non-null.
+  /// The forward pass: returns M(q); fills link motors and/or the joints' unit twists (6×N
+  /// column-major, detail::joint_twist) when the pointers are non-null.
   template <class Derived>
-  Motor<T> forward(const Eigen::MatrixBase<Derived>& q, Motor<T>* links, T* screws) const;
-  template <class Screws, class Out>
-  static void motor_jacobian_from_screws(const Screws& screws, const Motor<T>& M, Out& J);
-  template <class Screws, class Out>
-  static void geometric_jacobian_from_screws(const Screws& screws,
+  Motor<T> forward(const Eigen::MatrixBase<Derived>& q, Motor<T>* links, T* twists) const;
+  template <class Twists, class Out>
+  static void motor_jacobian_from_twists(const Twists& twists, const Motor<T>& M, Out& J);
+  template <class Twists, class Out>
+  static void geometric_jacobian_from_twists(const Twists& twists,
                                              const Motor<T>& M,
                                              JacobianFrame frame,
                                              Out& J);

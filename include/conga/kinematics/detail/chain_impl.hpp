@@ -300,32 +300,35 @@ void Chain<T, N>::validate(const Eigen::MatrixBase<Derived>& q) const {
 
 namespace detail {
 
-/// Joint screw S = P B P̃ of a joint about (revolute) or along (prismatic) the local z axis of
-/// the frame P, written out: with ω = R e_z and t the origin of P,
-///   revolute:  S = −½ (ω·(e23, e31, e12) + (t × ω)·(e1∞, e2∞, e3∞))   (v₀ = t × ω)
-///   prismatic: S = −½ ω·(e1∞, e2∞, e3∞).
-/// Coefficients {e23, e31, e12, e1∞, e2∞, e3∞} into `out`.
+/// The unit twist of a joint about (revolute) or along (prismatic) the local z axis of the frame
+/// P, in world coordinates at the world origin, written out: with ω = R e_z and t the origin of P,
+///   revolute:  (ω, t × ω)   (t × ω: the velocity of the point at the world origin)
+///   prismatic: (0, ω).
+/// Its joint screw is S = P B P̃ = −½ (twist) on {e23, e31, e12, e1∞, e2∞, e3∞}; the forward pass
+/// stores the twist, not S, because the geometric Jacobian is the twist itself (the −½ and the
+/// −2 back cost 12 multiplications per joint), and the motor Jacobian takes the −½ into its
+/// 8 × 6 factor. Both factors are powers of two, so every result has the bits it had with S.
 template <class T>
-CONGA_KINEMATICS_ALWAYS_INLINE void joint_screw(const Motor<T>& P, bool revolute, T* out) {
+CONGA_KINEMATICS_ALWAYS_INLINE void joint_twist(const Motor<T>& P, bool revolute, T* out) {
   // R e_z from the rotor (quaternion w = P0, (x, y, z) = −(P1, P2, P3)).
   const T wx = T(2) * (P[1] * P[3] - P[0] * P[2]);
   const T wy = T(2) * (P[2] * P[3] + P[0] * P[1]);
   const T wz = T(1) - T(2) * (P[1] * P[1] + P[2] * P[2]);
   if (revolute) {
     const Eigen::Matrix<T, 3, 1> t = translation_of(P);
-    out[0] = T(-0.5) * wx;
-    out[1] = T(-0.5) * wy;
-    out[2] = T(-0.5) * wz;
-    out[3] = T(-0.5) * (t[1] * wz - t[2] * wy);
-    out[4] = T(-0.5) * (t[2] * wx - t[0] * wz);
-    out[5] = T(-0.5) * (t[0] * wy - t[1] * wx);
+    out[0] = wx;
+    out[1] = wy;
+    out[2] = wz;
+    out[3] = t[1] * wz - t[2] * wy;
+    out[4] = t[2] * wx - t[0] * wz;
+    out[5] = t[0] * wy - t[1] * wx;
   } else {
     out[0] = T(0);
     out[1] = T(0);
     out[2] = T(0);
-    out[3] = T(-0.5) * wx;
-    out[4] = T(-0.5) * wy;
-    out[5] = T(-0.5) * wz;
+    out[3] = wx;
+    out[4] = wy;
+    out[5] = wz;
   }
 }
 
@@ -346,7 +349,7 @@ template <class T, int N>
 template <class Derived>
 Motor<T> Chain<T, N>::forward(const Eigen::MatrixBase<Derived>& q,
                               Motor<T>* links,
-                              T* screws) const {
+                              T* twists) const {
   // Canonical product K_0 Z(q_0) K_1 Z(q_1) ⋯ Z(q_{N−1}) K_N (see Stage), each constant K_i
   // applied as its typed sparse factors and each Z as a two-coefficient versor
   // cos(q/2) − sin(q/2) e12 (revolute) or 1 − ½ q e3∞ (prismatic).
@@ -372,21 +375,22 @@ Motor<T> Chain<T, N>::forward(const Eigen::MatrixBase<Derived>& q,
     if (links != nullptr) {
       links[i] = s.aligned ? P : Motor<T>(P * ~s.alignment);  // joint frame = P_i Ã_i
     }
-    if (screws != nullptr) detail::joint_screw(P, s.revolute, screws + 6 * i);
+    if (twists != nullptr) detail::joint_twist(P, s.revolute, twists + 6 * i);
   }
   return detail::times(P, last_stage_);
 }
 
 template <class T, int N>
-template <class Screws, class Out>
-void Chain<T, N>::motor_jacobian_from_screws(const Screws& screws, const Motor<T>& M, Out& J) {
-  // ∂M/∂q_i = S_i M (eq. 5 in the prefix form of docs/math/kinematics.md §2). S ↦ S M is linear,
-  // so all columns are one small matrix product J = Φ(M) · [S_1 … S_N] with Φ's columns
-  // e23 M, e31 M, e12 M, e1∞ M, e2∞ M, e3∞ M (six single-blade products, 8 multiplications each).
+template <class Twists, class Out>
+void Chain<T, N>::motor_jacobian_from_twists(const Twists& twists, const Motor<T>& M, Out& J) {
+  // ∂M/∂q_i = S_i M (eq. 5 in the prefix form of docs/math/kinematics.md §2), S_i = −½ twist_i.
+  // S ↦ S M is linear, so all columns are one small matrix product J = −½ Φ(M) · [twist_1 …] with
+  // Φ's columns e23 M, e31 M, e12 M, e1∞ M, e2∞ M, e3∞ M (six single-blade products, 8
+  // multiplications each; the −½ is exact, so J has the bits of Φ · [S_1 …]).
   Eigen::Matrix<T, 8, 6> Phi;
   const auto column = [&](int c, const auto& blade_times_M) {
     const Motor<T> d = blade_times_M;
-    for (int k = 0; k < 8; ++k) Phi(k, c) = d[k];
+    for (int k = 0; k < 8; ++k) Phi(k, c) = T(-0.5) * d[k];
   };
   column(0, Multivector<T, bit(blade::e23)>{{T(1)}} * M);
   column(1, Multivector<T, bit(blade::e31)>{{T(1)}} * M);
@@ -394,26 +398,26 @@ void Chain<T, N>::motor_jacobian_from_screws(const Screws& screws, const Motor<T
   column(3, Multivector<T, bit(blade::e1inf)>{{T(1)}} * M);
   column(4, Multivector<T, bit(blade::e2inf)>{{T(1)}} * M);
   column(5, Multivector<T, bit(blade::e3inf)>{{T(1)}} * M);
-  J.noalias() = Phi * screws;
+  J.noalias() = Phi * twists;
 }
 
 template <class T, int N>
-template <class Screws, class Out>
-void Chain<T, N>::geometric_jacobian_from_screws(const Screws& screws,
+template <class Twists, class Out>
+void Chain<T, N>::geometric_jacobian_from_twists(const Twists& twists,
                                                  const Motor<T>& M,
                                                  JacobianFrame frame,
                                                  Out& J) {
-  // S = −½ (ω·E + v₀·E∞): ω = −2 S_E, v₀ = −2 S_∞ (velocity of the point at the world origin);
-  // the end-effector origin t moves with v = v₀ + ω × t.
+  // A joint's unit twist (ω, v₀) gives the velocity v₀ of the point at the world origin; the
+  // end-effector origin t moves with v = v₀ + ω × t.
   const Eigen::Matrix<T, 3, 1> t = detail::translation_of(M);
   const bool body = frame == JacobianFrame::body;
   const Eigen::Matrix<T, 3, 3> R =
       body ? detail::rotation_of(M) : Eigen::Matrix<T, 3, 3>::Identity();
-  for (Eigen::Index i = 0; i < screws.cols(); ++i) {
-    const T wx = T(-2) * screws(0, i), wy = T(-2) * screws(1, i), wz = T(-2) * screws(2, i);
-    const T vx = T(-2) * screws(3, i) + (wy * t[2] - wz * t[1]);
-    const T vy = T(-2) * screws(4, i) + (wz * t[0] - wx * t[2]);
-    const T vz = T(-2) * screws(5, i) + (wx * t[1] - wy * t[0]);
+  for (Eigen::Index i = 0; i < twists.cols(); ++i) {
+    const T wx = twists(0, i), wy = twists(1, i), wz = twists(2, i);
+    const T vx = twists(3, i) + (wy * t[2] - wz * t[1]);
+    const T vy = twists(4, i) + (wz * t[0] - wx * t[2]);
+    const T vz = twists(5, i) + (wx * t[1] - wy * t[0]);
     if (body) {  // Rᵀ v, Rᵀ ω
       J(0, i) = R(0, 0) * vx + R(1, 0) * vy + R(2, 0) * vz;
       J(1, i) = R(0, 1) * vx + R(1, 1) * vy + R(2, 1) * vz;
@@ -458,9 +462,9 @@ template <class T, int N>
 template <class Derived, class Out>
 Motor<T> Chain<T, N>::end_effector_motor_jacobian(const Eigen::MatrixBase<Derived>& q,
                                                   Out& J_m_q) const {
-  Eigen::Matrix<T, 6, N> screws(6, dof());
-  const Motor<T> M = forward(q, nullptr, screws.data());
-  motor_jacobian_from_screws(screws, M, J_m_q);
+  Eigen::Matrix<T, 6, N> twists(6, dof());
+  const Motor<T> M = forward(q, nullptr, twists.data());
+  motor_jacobian_from_twists(twists, M, J_m_q);
   return M;
 }
 
@@ -469,9 +473,9 @@ template <class Derived, class Out>
 Motor<T> Chain<T, N>::end_effector_geometric_jacobian(const Eigen::MatrixBase<Derived>& q,
                                                       Out& J_twist_q,
                                                       JacobianFrame frame) const {
-  Eigen::Matrix<T, 6, N> screws(6, dof());
-  const Motor<T> M = forward(q, nullptr, screws.data());
-  geometric_jacobian_from_screws(screws, M, frame, J_twist_q);
+  Eigen::Matrix<T, 6, N> twists(6, dof());
+  const Motor<T> M = forward(q, nullptr, twists.data());
+  geometric_jacobian_from_twists(twists, M, frame, J_twist_q);
   return M;
 }
 
@@ -587,15 +591,15 @@ Motor<T> Chain<T, N>::frame_geometric_jacobian(const Eigen::MatrixBase<Derived>&
   }
   Motors links{};
   detail::resize(links, static_cast<std::size_t>(dof()));
-  Eigen::Matrix<T, 6, N> screws(6, dof());
-  const Motor<T> tool = forward(q, links.data(), screws.data());
+  Eigen::Matrix<T, 6, N> twists(6, dof());
+  const Motor<T> tool = forward(q, links.data(), twists.data());
   const Motor<T> M = index >= 0            ? frame_motor(links, index)
                      : frame == tool_name_ ? tool
                      : body < 0            ? base_
                                            : links[static_cast<std::size_t>(body)];
-  // Joint j's world screw S_j depends on q_0 … q_j only (eq. 5), so the frame's Jacobian is the
-  // screws of the joints up to its carrier, taken at the frame's origin.
-  geometric_jacobian_from_screws(screws, M, jacobian_frame, J_twist_q);
+  // Joint j's world screw S_j (its twist) depends on q_0 … q_j only (eq. 5), so the frame's
+  // Jacobian is the twists of the joints up to its carrier, taken at the frame's origin.
+  geometric_jacobian_from_twists(twists, M, jacobian_frame, J_twist_q);
   J_twist_q.rightCols(dof() - 1 - body).setZero();
   return M;
 }
@@ -633,17 +637,20 @@ void Chain<T, N>::evaluate(const Eigen::MatrixBase<Derived>& q,
   const bool need_screws = what.motor_jacobian || what.geometric_jacobian;
   if (what.link_motors) detail::resize(out.link_motors, static_cast<std::size_t>(n));
   if (need_screws && out.joint_screws.cols() != n) out.joint_screws.resize(6, n);
+  // The forward pass leaves the joints' twists in joint_screws; both Jacobians are taken from
+  // them, then the twists become the screws S = −½ twist that the field holds.
   out.end_effector = forward(q, what.link_motors ? out.link_motors.data() : nullptr,
                              need_screws ? out.joint_screws.data() : nullptr);
   if (what.motor_jacobian) {
     if (out.J_m_q.cols() != n) out.J_m_q.resize(8, n);
-    motor_jacobian_from_screws(out.joint_screws, out.end_effector, out.J_m_q);
+    motor_jacobian_from_twists(out.joint_screws, out.end_effector, out.J_m_q);
   }
   if (what.geometric_jacobian) {
     if (out.J_twist_q.cols() != n) out.J_twist_q.resize(6, n);
-    geometric_jacobian_from_screws(out.joint_screws, out.end_effector, what.frame, out.J_twist_q);
+    geometric_jacobian_from_twists(out.joint_screws, out.end_effector, what.frame, out.J_twist_q);
     out.frame = what.frame;
   }
+  if (need_screws) out.joint_screws *= T(-0.5);
 }
 
 }  // namespace conga
