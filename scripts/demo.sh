@@ -16,7 +16,7 @@ jobs=${CONGA_JOBS:-2}
 export GALLIUM_DRIVER=${GALLIUM_DRIVER:-llvmpipe}
 
 if [[ "${CONGA_SKIP_DEPS:-0}" != 1 ]]; then
-  bash scripts/install-deps.sh
+  bash scripts/install-deps.sh --demo
 fi
 
 cmake --preset "$preset" >/dev/null

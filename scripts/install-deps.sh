@@ -6,6 +6,9 @@
 # - Uses apt-get directly as root and through sudo otherwise; never asks a question.
 #
 # Usage: scripts/install-deps.sh            (safe to run any number of times)
+#        scripts/install-deps.sh --demo     the same plus what only the main demo uses (ffmpeg:
+#                                           91 packages, 150 MB, for the demo's video; the tests
+#                                           check the demo's fallback, PNG frames, without it)
 #        CONGA_SKIP_DEPS=1 scripts/test.sh  (callers skip this step entirely)
 set -euo pipefail
 
@@ -31,7 +34,6 @@ packages=(
   liborocos-kdl-dev # Orocos KDL, a peer library timed beside ours in benchmarks
   time              # /usr/bin/time -v for scripts/measure_compile_time.sh
   gnuplot-nox       # the plate demo's plots (balance_plate --plots), PNG through pngcairo
-  ffmpeg            # the plate demo's video (balance_plate --video); PNG frames without it
   libmujoco-dev     # MuJoCo 2.2.2, the second plant (component conga::mujoco, --plant mujoco)
   clang             # the second compiler: CI builds and runs the suite with clang++ as well
   libclang-rt-14-dev # clang's sanitizer runtimes (ASan, UBSan, TSan); only recommended by clang
@@ -40,6 +42,12 @@ packages=(
   python3-venv      # the venv of the Python package's build and tests (scripts/test_python.sh)
   python3-dev       # Python.h for the extension module conga._core
 )
+if [[ "${1:-}" == --demo ]]; then
+  packages+=(ffmpeg)  # the plate demo's video (balance_plate --video); PNG frames without it
+elif [[ -n "${1:-}" ]]; then
+  echo "install-deps: unknown argument '$1' (usage: scripts/install-deps.sh [--demo])" >&2
+  exit 2
+fi
 
 missing=()
 for pkg in "${packages[@]}"; do
