@@ -992,5 +992,76 @@ TEST(Solver, OneSolverServesProblemsOfDifferentShapes) {
   EXPECT_LE((a - Eigen::Vector2d(1, 1)).norm(), 1e-9);
 }
 
+TEST(Solver, RefinedMultipliersMeetALinearConstraintInTheLocalRegime) {
+  // min ½‖q − q0‖² s.t. Aq = b (3 independent rows on 6 variables): the exact SQP step is the
+  // projection onto the constraint. The first steps are the stabilised method's as before; once
+  // an SQP multiplier update has brought the KKT residual η below 0.03, the SQP mode refines y at
+  // the point before the step (docs/math/solvers.md §4), so that the step meets the linearised
+  // constraint — here the constraint — instead of a share of it set by ρ: ‖c‖ 9.9e-3 → 1.1e-7 in
+  // the third step (before the refinement → 1.9e-4), 5 iterations (before 6).
+  Eigen::Matrix<double, 3, 6> A;
+  A << 1, 2, 0, -1, 0.5, 0, 0, 1, 1, 0, 0, -2, 3, 0, 0, 1, 1, 1;
+  const Eigen::Vector3d b(1.0, -0.5, 2.0);
+  Vector<6> q0;
+  q0 << 0.3, -0.2, 0.5, 0.1, -0.4, 0.7;
+  Problem<6> problem;
+  problem.add_residual(6, test::displacement_term<6>(q0));
+  problem.add_constraint(3, linear_term<6>(A, b));
+  Vector<6> q = q0;
+  const Summary s = solve(problem, q);
+  ASSERT_EQ(s.status, Status::converged) << s.brief_report();
+  const Vector<6> exact = q0 - A.transpose() * (A * A.transpose()).inverse() * (A * q0 - b);
+  EXPECT_LE((q - exact).norm(), 1e-10) << s.brief_report();
+  ASSERT_GE(s.constraint_history.size(), 4u);
+  EXPECT_LE(s.constraint_history[3], 1e-3 * s.constraint_history[2]) << s.brief_report();
+  EXPECT_LE(s.iterations, 5) << s.brief_report();
+}
+
+TEST(Solver, RejectedStepIsHalvedBeforeTheNextEvaluation) {
+  // r = atan(q) from q0 = 2, 3, 5: the Gauss–Newton step −atan(q)(1 + q²) overshoots far past
+  // 0 and is rejected. With λ = 10⁻⁴ doubling λ hardly changes it; the solver raises λ without
+  // evaluating until the step is half as long (docs/math/solvers.md §2): one rejection, where
+  // the evaluated schedule rejected five steps (13 iterations, 14 evaluations, now 9 and 10).
+  for (const double start : {2.0, 3.0, 5.0}) {
+    Problem<1> problem;
+    problem.add_residual(1, [](const Vector<1>& q, ValueRef r, JacobianRef<1>* J) {
+      r[0] = std::atan(q[0]);
+      if (J != nullptr) (*J)(0, 0) = 1.0 / (1.0 + q[0] * q[0]);
+      return true;
+    });
+    Vector<1> q(start);
+    const Summary s = solve(problem, q);
+    EXPECT_EQ(s.status, Status::converged) << s.brief_report();
+    EXPECT_LE(std::abs(q[0]), 1e-10) << s.brief_report();
+    EXPECT_LE(s.iterations - s.accepted_steps, 1) << s.brief_report();
+    EXPECT_EQ(s.evaluations, s.iterations + 1) << s.brief_report();
+  }
+}
+
+TEST(Solver, ProbedHessianSeedsTheCurvature) {
+  // The problem of NegativeCurvatureProbeLeavesASymmetricSaddle (min ½‖q‖² s.t.
+  // y + 4x² − 1 + 2y² = 0 from q = 0; minima x = ±√(5/32), y = 1/4). The probe's n evaluations
+  // give the Lagrangian's curvature, which now also seeds the structured BFGS model (made
+  // positive definite, docs/math/solvers.md §4), and the probe is due at Powell's threshold:
+  // 19 iterations, 29 before.
+  Problem<2> problem;
+  problem.add_residual(2, [](const Vector<2>& q, ValueRef r, JacobianRef<2>* J) {
+    r = q;
+    if (J != nullptr) J->setIdentity();
+    return true;
+  });
+  problem.add_constraint(1, [](const Vector<2>& q, ValueRef c, JacobianRef<2>* J) {
+    c[0] = q[1] + 4.0 * q[0] * q[0] - 1.0 + 2.0 * q[1] * q[1];
+    if (J != nullptr) *J << 8.0 * q[0], 1.0 + 4.0 * q[1];
+    return true;
+  });
+  Vector<2> q = Vector<2>::Zero();
+  const Summary s = solve(problem, q);
+  ASSERT_EQ(s.status, Status::converged) << s.brief_report();
+  EXPECT_NEAR(std::abs(q[0]), std::sqrt(5.0 / 32.0), 1e-9) << s.brief_report();
+  EXPECT_NEAR(q[1], 0.25, 1e-9) << s.brief_report();
+  EXPECT_LE(s.iterations, 22) << s.brief_report();
+}
+
 }  // namespace solver_test
 }  // namespace conga::optim
