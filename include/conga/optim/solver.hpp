@@ -23,10 +23,10 @@
 ///   KKT residual η halved since the last update, y ← y⁺ = y + ρ(c + As) and ρ ← max(ρ, ρ₀/√η),
 ///   so the relaxation 1/ρ vanishes with the residual (superlinear, also for degenerate
 ///   constraints such as reach_point's). Otherwise the augmented-Lagrangian rules above apply.
-///   Before each trial point is evaluated, y is refined at the current point by passes of the
-///   method of multipliers on the step's quadratic program (same factor, one back substitution
-///   each), so that the step meets the linearised constraint along every direction A resolves
-///   from the first iteration on, not only as ρ grows.
+///   In the local regime (after an SQP update with η ≤ 0.03), y is refined at the current point
+///   before each trial point is evaluated, by passes of the method of multipliers on the step's
+///   quadratic program (same factor, one back substitution each), so that the step meets the
+///   linearised constraint along the directions A resolves, not only the share ρ enforces.
 /// - After a rejected step λ grows without evaluations until the step is half as long; the one
 ///   curvature probe of a solve (when a secant falls below Powell's threshold) also seeds S.
 #include <Eigen/Core>
@@ -905,10 +905,12 @@ void Solver<N>::solve(const Problem<N>& problem, VectorType& q, Summary& summary
 
   const bool refine = mc > 0 && stabilised;
   double rejected_length = 0.0;  // ‖s‖ of the trial step rejected last (0: the last was accepted)
-  // The step at the current point: the damped step, in SQP mode with refined multipliers — not
-  // with the probe's model, which holds y fixed, and not while y = 0, which is no estimate yet:
-  // the first step is the penalty method's, whose trade of violation against cost picks the
-  // nearest solution (§4, "Which solution") — then the probe's direction added.
+  // The step at the current point: the damped step, in SQP mode with refined multipliers in the
+  // local regime only (the last outer step an SQP update, its η ≤ kLocalRegime: y = 0 at the
+  // start is no estimate, the first steps stay the penalty method's, whose trade of violation
+  // against cost picks the nearest solution, docs/math/solvers.md §4 "Which solution"; and a y
+  // changed at every point, far out, defeats the augmented Lagrangian's safeguards), not with
+  // the probe's model, which holds y fixed; then the probe's direction added.
   const auto trial_step = [&] {
     bool valid = compute_step();
     if (valid && refine && !probe_active_ && sqp_regime && residual_at_update <= kLocalRegime) {
