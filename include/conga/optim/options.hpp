@@ -8,11 +8,9 @@ namespace conga::optim {
 
 /// How equality constraints c(q) = 0 are enforced (docs/math/solvers.md §4).
 enum class ConstraintMethod {
-  /// Stabilised sequential quadratic programming: each step solves the damped Gauss–Newton
-  /// model subject to the linearised constraints relaxed by (y⁺ − y)/ρ, near a solution with
-  /// the multipliers refined at each point so that the step meets the linearised constraint
-  /// along the directions the constraint Jacobian resolves; globalised by the
-  /// augmented-Lagrangian merit (docs/math/solvers.md §4). Few iterations; the default.
+  /// Sequential quadratic programming: each step solves the damped model subject to the
+  /// linearised constraints (normal + tangential step), globalised by the ℓ2 exact-penalty
+  /// merit f + ν‖c‖₂. Few iterations; the default.
   sqp,
   /// Augmented Lagrangian: the penalty function f + yᵀc + ½ρ‖c‖² minimised by the same
   /// Levenberg–Marquardt iteration, multipliers and penalty updated between steps.

@@ -23,12 +23,6 @@
 ///   KKT residual η halved since the last update, y ← y⁺ = y + ρ(c + As) and ρ ← max(ρ, ρ₀/√η),
 ///   so the relaxation 1/ρ vanishes with the residual (superlinear, also for degenerate
 ///   constraints such as reach_point's). Otherwise the augmented-Lagrangian rules above apply.
-///   In the local regime (after an SQP update with η ≤ 0.03), y is refined at the current point
-///   before each trial point is evaluated, by passes of the method of multipliers on the step's
-///   quadratic program (same factor, one back substitution each), so that the step meets the
-///   linearised constraint along the directions A resolves, not only the share ρ enforces.
-/// - After a rejected step λ grows without evaluations until the step is half as long; the one
-///   curvature probe of a solve (when a secant falls below Powell's threshold) also seeds S.
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
@@ -79,31 +73,6 @@ class Solver {
   /// gradient has almost no component along it, |∇φᵀd| ≤ this × ‖∇φ‖ (a direction the gradient
   /// moves along is explored by the steps themselves, and BFGS learns its curvature).
   static constexpr double kUnexplored = 1e-3;
-  /// The probe is due once a secant pair shows curvature below this fraction of what
-  /// B = JᵀJ + S predicts along the step: Powell's threshold, below which BFGS cannot take the
-  /// observation as it is (docs/math/solvers.md §4).
-  static constexpr double kPoorCurvature = 0.2;
-  /// The probed Hessian seeds B = JᵀJ + S with its eigenvalues' moduli, at least this fraction of
-  /// the largest (B stays positive definite; along negative curvature the probe's direction,
-  /// not B, leads the step).
-  static constexpr double kSeedFloor = 1e-3;
-  /// SQP mode: at most this many refinements of the step's multipliers at one point (each one
-  /// back substitution), continued while each one halves the linearised residual ‖c + As‖ and
-  /// undone when it removes less than a tenth of it (refine_multipliers). 2, not more: with 3–6
-  /// (measured without the local gate below) reach_point's first target stopped one step
-  /// earlier, at a KKT point (‖∇L‖ ≤ 10⁻¹⁰) whose other arm had moved by 4–6·10⁻¹¹ rad.
-  static constexpr int kMaxRefinements = 2;
-  static constexpr double kRefinementGain = 0.5;
-  static constexpr double kRefinementUseless = 0.9;
-  /// ... and only in the local regime: after an SQP multiplier update whose KKT residual η was
-  /// at most this (η = 1 at the start). Farther out the linearisation's multiplier is no guide:
-  /// from reach_point's near-singular stretched start, refining from η ≈ 0.3 on drove y from 2.8
-  /// to 12 and the solve did not converge in 100 iterations (39 without it, and with this gate).
-  static constexpr double kLocalRegime = 0.03;
-  /// After a rejected step λ grows (Nielsen's schedule) without an evaluation until the trial
-  /// step is at most this fraction of the rejected one's length: a trial point the damping has
-  /// hardly moved would be rejected again.
-  static constexpr double kRejectedStepShrink = 0.5;
 
   using VectorType = Vector<N>;
   using MatrixType = Eigen::Matrix<double, N, N>;
@@ -313,58 +282,6 @@ class Solver {
     return step_.allFinite();
   }
 
-  /// The step of compute_step again after grad_ changed (refine_multipliers): when no variable
-  /// is held or clamped, before or after, system_ still holds the factor of K + λD′ and the step
-  /// is one back substitution; otherwise compute_step.
-  bool resolve_step() {
-    const Eigen::Index n = current_.q.size();
-    bool reuse = !dual_form_ && !step_clamped_;
-    for (Eigen::Index i = 0; reuse && i < n; ++i) reuse = !held_[i] && !is_held(i, grad_[i]);
-    if (!reuse) return compute_step();
-    rhs_ = -grad_;
-    conga::detail::cholesky_solve_in_place(system_, rhs_);
-    if (project_trial_point()) return compute_step();
-    step_ = trial_.q - current_.q;
-    return step_.allFinite();
-  }
-
-  /// SQP mode, before the trial point is evaluated (docs/math/solvers.md §4, "refined
-  /// multipliers"): the stabilised step meets the linearised constraint only up to
-  /// c + As = (w − y)/ρ′, so while y is far from the multiplier of the step's own quadratic
-  /// program the step falls short of it. y ← y + ρ(c + As), the step solved again with the same
-  /// factor, is one pass of the method of multipliers on that quadratic program: along a
-  /// direction where ρσ² ≫ h (σ a singular value of A, h the model's curvature) it removes most
-  /// of the residual, along a degenerate one (σ² ≲ h/ρ, what the stabilisation is for) it
-  /// changes little, and with a large λ (ρ′ = (1 + λ)ρ ≫ ρ) it fades, so that it never undoes the
-  /// trust region λ sets. The passes go on while each halves ‖c + As‖; a pass that removes less
-  /// than a tenth of it is undone (its residual lies along the degenerate directions, where y
-  /// would only drift). Returns whether the step is valid.
-  bool refine_multipliers() {
-    linear_residual_ = current_.c;
-    linear_residual_.noalias() += current_.A * step_;
-    double previous = linear_residual_.norm();
-    for (int k = 0; k < kMaxRefinements && previous > 0.0; ++k) {
-      saved_multipliers_ = y_;
-      y_ += rho_ * linear_residual_;
-      project_multipliers();
-      combine();
-      if (resolve_step()) {
-        linear_residual_ = current_.c;
-        linear_residual_.noalias() += current_.A * step_;
-        const double residual = linear_residual_.norm();
-        if (residual <= kRefinementGain * previous) {
-          previous = residual;
-          continue;
-        }
-        if (residual <= kRefinementUseless * previous) return true;  // kept, but no further
-      }
-      y_ = saved_multipliers_;  // this pass did not pay: back to the last one that did
-      combine();
-      return resolve_step();
-    }
-    return true;
-  }
-
   /// Before the passes of either step form: damping_ (holding diag(JᵀJ + S) or the columns'
   /// squared norms) clamped into D′, the held variables from the gradient, no fixed steps yet.
   void start_passes() {
@@ -524,7 +441,7 @@ class Solver {
       probe_hessian_.col(j) = (work_ - grad_) / h;
     }
     force_ = y_ + rho_ * current_.c;  // as combine() left it
-    symmetrise(probe_hessian_);
+    probe_hessian_ = (0.5 * (probe_hessian_ + probe_hessian_.transpose())).eval();
     const double largest = probe_hessian_.cwiseAbs().maxCoeff();
     if (!(largest > 0.0) || !std::isfinite(largest)) return false;
     for (Eigen::Index i = 0; i < n; ++i) {
@@ -533,7 +450,6 @@ class Solver {
       probe_hessian_.col(i).setZero();
       probe_hessian_(i, i) = largest;  // positive: never the lowest eigenvalue
     }
-    seed_curvature();
     probe_spectrum_ = probe_hessian_;
     if (!conga::detail::symmetric_eigen_in_place(probe_spectrum_, probe_vectors_)) return false;
     Eigen::Index lowest = 0;
@@ -559,40 +475,6 @@ class Solver {
                           : probe_direction_[largest_component] < 0.0;
     if (flip) probe_direction_ = -probe_direction_;
     return true;
-  }
-
-  /// After the probe (probe_hessian_ holds the Hessian of φ, held variables decoupled): the
-  /// n evaluations bought the Lagrangian's curvature B* = ∇²φ − ρAᵀA = JᵀJ + Σrᵢ∇²rᵢ + Σŷᵢ∇²cᵢ,
-  /// which BFGS would need many steps to learn (and, Powell-damped, never learns where it is
-  /// negative). S is seeded with it, B* made positive definite: B = V max(|Λ|, kSeedFloor·‖Λ‖∞)
-  /// Vᵀ, S = B − JᵀJ (docs/math/solvers.md §4). The later secant updates and the scaling with
-  /// ‖ŷ‖ start from the probed point's forces.
-  void seed_curvature() {
-    const Eigen::Index n = current_.q.size();
-    probe_spectrum_ = probe_hessian_;
-    probe_spectrum_.noalias() -= rho_ * AtA_;
-    for (Eigen::Index i = 0; i < n; ++i) {
-      if (!is_held(i, grad_[i])) continue;
-      probe_spectrum_.row(i).setZero();
-      probe_spectrum_.col(i).setZero();
-      probe_spectrum_(i, i) = JtJ_(i, i);
-    }
-    if (!conga::detail::symmetric_eigen_in_place(probe_spectrum_, probe_vectors_)) return;
-    const double largest = probe_spectrum_.diagonal().cwiseAbs().maxCoeff();
-    if (!(largest > 0.0) || !std::isfinite(largest)) return;
-    work_ = probe_spectrum_.diagonal().cwiseAbs().cwiseMax(kSeedFloor * largest);
-    // S = V diag(work_) Vᵀ − JᵀJ on one triangle, mirrored (no temporaries: allocation-free).
-    for (Eigen::Index j = 0; j < n; ++j) {
-      for (Eigen::Index i = j; i < n; ++i) {
-        double sum = 0.0;
-        for (Eigen::Index k = 0; k < n; ++k)
-          sum += probe_vectors_(i, k) * work_[k] * probe_vectors_(j, k);
-        const double value = sum - JtJ_(i, j);  // JᵀJ is exactly symmetric (gram)
-        S_(i, j) = value;
-        S_(j, i) = value;
-      }
-    }
-    previous_force_norm_ = force_.norm();  // force_ = y + ρc, as combine() left it
   }
 
   /// s ← Π(q + s + τd) − q with τ = ‖s‖: along d the model is unbounded below, and the length of
@@ -623,11 +505,10 @@ class Solver {
     bs_.noalias() = model_ * step_;
     const double sbs = step_.dot(bs_);
     double sy = step_.dot(secant_);
-    // The Lagrangian curves far less along the step than B predicts (Powell's damping has to
-    // replace the secant), or downwards: B (kept positive definite) cannot model that, and what
-    // it cannot model along this step it cannot see elsewhere either — time for the one
-    // curvature probe of the solve (docs/math/solvers.md §4).
-    if (sy < kPoorCurvature * sbs && probe_allowed_) probe_due_ = true;
+    // The Lagrangian curves downwards along the step: B (kept positive definite) cannot model
+    // that, and what it cannot model along this step it cannot see elsewhere either — time for
+    // the one curvature probe of the solve (docs/math/solvers.md §4).
+    if (sy < 0.0 && probe_allowed_) probe_due_ = true;
     if (!(sbs > 0.0)) return;
     if (sy < 0.2 * sbs) {
       const double theta = 0.8 * sbs / (sbs - sy);
@@ -640,17 +521,6 @@ class Solver {
     const double inv_sy = 1.0 / sy;
     S_.noalias() -= inv_sbs * (bs_ * bs_.transpose());
     S_.noalias() += inv_sy * (secant_ * secant_.transpose());
-  }
-
-  /// M ← ½(M + Mᵀ) in place (an expression with .eval() would allocate for dynamic sizes).
-  static void symmetrise(MatrixType& M) {
-    for (Eigen::Index j = 0; j < M.cols(); ++j) {
-      for (Eigen::Index i = j + 1; i < M.rows(); ++i) {
-        const double mean = 0.5 * (M(i, j) + M(j, i));
-        M(i, j) = mean;
-        M(j, i) = mean;
-      }
-    }
   }
 
   static void finish(Summary& summary, Status status, std::string_view message) {
@@ -677,7 +547,6 @@ class Solver {
   bool probe_active_ = false;   // probe_direction_ joins the steps from the current point
   Eigen::Matrix<bool, N, 1> held_;
   Eigen::VectorXd y_, force_, multipliers_;
-  Eigen::VectorXd linear_residual_, saved_multipliers_;  // c + As, y before a refinement
   double rho_ = 0.0;
   double previous_force_norm_ = 0.0;  // ‖ŷ‖ at the last curvature update
   double lambda_ = 0.0;
@@ -718,8 +587,6 @@ void Solver<N>::solve(const Problem<N>& problem, VectorType& q, Summary& summary
   y_.resize(mc);
   force_.resize(mc);
   multipliers_.resize(mc);
-  linear_residual_.resize(mc);
-  saved_multipliers_.resize(mc);
   small_rhs_.resize(mc);
   small_b_.resize(mc);
   small_work_.resize(mc);
@@ -791,11 +658,9 @@ void Solver<N>::solve(const Problem<N>& problem, VectorType& q, Summary& summary
     return std::max(violation / violation_start,
                     projected_norm(current_.q, work_) / gradient_start);
   };
-  bool sqp_regime = false;  // the last outer step was the SQP update y ← y⁺ (refine_multipliers)
   const auto outer_step = [&](bool inner_done) {
     const double residual = stabilised ? kkt_residual() : 0.0;
-    sqp_regime = stabilised && residual <= 0.5 * residual_at_update;
-    if (sqp_regime) {
+    if (stabilised && residual <= 0.5 * residual_at_update) {
       y_ = multipliers_;
       project_multipliers();
       residual_at_update = residual;
@@ -903,23 +768,6 @@ void Solver<N>::solve(const Problem<N>& problem, VectorType& q, Summary& summary
     stop_on_small_change("step size", "step size vanished with a large projected gradient");
   };
 
-  const bool refine = mc > 0 && stabilised;
-  double rejected_length = 0.0;  // ‖s‖ of the trial step rejected last (0: the last was accepted)
-  // The step at the current point: the damped step, in SQP mode with refined multipliers in the
-  // local regime only (the last outer step an SQP update, its η ≤ kLocalRegime: y = 0 at the
-  // start is no estimate, the first steps stay the penalty method's, whose trade of violation
-  // against cost picks the nearest solution, docs/math/solvers.md §4 "Which solution"; and a y
-  // changed at every point, far out, defeats the augmented Lagrangian's safeguards), not with
-  // the probe's model, which holds y fixed; then the probe's direction added.
-  const auto trial_step = [&] {
-    bool valid = compute_step();
-    if (valid && refine && !probe_active_ && sqp_regime && residual_at_update <= kLocalRegime) {
-      valid = refine_multipliers();
-      phi = merit(current_);  // y changed
-    }
-    if (valid && probe_active_) add_negative_curvature_step();
-    return valid;
-  };
   for (int iteration = 0;; ++iteration) {
     const bool feasible = violation <= o.constraint_tolerance;
     // First-order optimality: ∇φ = ∇f + Aᵀ(y + ρc) is the Lagrangian gradient with the
@@ -939,24 +787,8 @@ void Solver<N>::solve(const Problem<N>& problem, VectorType& q, Summary& summary
       probe_due_ = false;
       probe_active_ = probe_curvature(problem, summary);
     }
-    bool step_valid = trial_step();
-    // After a rejection, λ grows on Nielsen's schedule without an evaluation until the step is
-    // at most half the rejected one's length: with a small λ (10⁻⁵ after a run of good steps)
-    // doubling it hardly changes the step, and eq. 24 evaluated five trial points within 3 % of
-    // the same 5 rad step before λ reached 0.8 (docs/math/solvers.md §2).
-    while (step_valid && rejected_length > 0.0 &&
-           step_.norm() > kRejectedStepShrink * rejected_length) {
-      lambda_ *= damping_growth;
-      damping_growth *= 2.0;
-      if (lambda_ > o.max_damping) {
-        step_valid = false;
-        break;
-      }
-      step_valid = trial_step();
-    }
-    const double computed_length = step_valid ? step_.norm() : 0.0;
-    rejected_length = 0.0;
-    if (step_valid) {
+    if (compute_step()) {
+      if (probe_active_) add_negative_curvature_step();
       // Decrease of φ predicted by the undamped model ½sᵀKs + ∇φᵀs for the projected step.
       predicted = predicted_decrease();
       // A vanishing step ends the solve, unless it only vanishes because trial points kept
@@ -974,8 +806,6 @@ void Solver<N>::solve(const Problem<N>& problem, VectorType& q, Summary& summary
           vanished_at_the_bounds = true;
         } else {
           stop_on_small_step();
-          record();  // this iteration's linear solve, so that the history has one entry per
-                     // iteration on this path too
           break;
         }
       }
@@ -1025,7 +855,6 @@ void Solver<N>::solve(const Problem<N>& problem, VectorType& q, Summary& summary
 
     if (!accepted) {
       record();
-      rejected_length = computed_length;  // as computed, before a second-order correction
       lambda_ *= damping_growth;
       damping_growth *= 2.0;
       if (lambda_ > o.max_damping) {
