@@ -5,10 +5,6 @@
 
 namespace conga::optim {
 
-#define CONGA_OPTIM_INSTANTIATE_SOLVER(N) \
-  template class Solver<N>;               \
-  template Summary solve<N>(const Problem<N>&, Vector<N>&, const Options&);
-CONGA_OPTIM_PRECOMPILED_SIZES(CONGA_OPTIM_INSTANTIATE_SOLVER)
-#undef CONGA_OPTIM_INSTANTIATE_SOLVER
+CONGA_OPTIM_PRECOMPILED_SIZES(CONGA_OPTIM_SOLVER_DEFINITION)
 
 }  // namespace conga::optim

@@ -8,9 +8,6 @@
 
 #define CONGA_TEST_SMALL_SOLVER_SIZES(X) X(1) X(2) X(3) X(8)
 
-#define CONGA_TEST_EXTERN_SOLVER(N)                             \
-  extern template class conga::optim::Solver<N>;                \
-  extern template conga::optim::Summary conga::optim::solve<N>( \
-      const conga::optim::Problem<N>&, conga::optim::Vector<N>&, const conga::optim::Options&);
-CONGA_TEST_SMALL_SOLVER_SIZES(CONGA_TEST_EXTERN_SOLVER)
-#undef CONGA_TEST_EXTERN_SOLVER
+namespace conga::optim {
+CONGA_TEST_SMALL_SOLVER_SIZES(CONGA_OPTIM_SOLVER_DECLARATION)
+}  // namespace conga::optim

@@ -1042,6 +1042,15 @@ Summary solve(const Problem<N>& problem, Vector<N>& q, const Options& options = 
   return solver.solve(problem, q);
 }
 
+// One size's explicit instantiation of the solver, written once for every place that names it:
+// PREFIX `template` defines it (src/precompiled/solver.cpp, tests/optim/small_solvers.cpp),
+// `extern template` declares it. Used inside namespace conga::optim.
+#define CONGA_OPTIM_SOLVER_INSTANTIATION(PREFIX, N) \
+  PREFIX class Solver<N>;                           \
+  PREFIX Summary solve<N>(const Problem<N>&, Vector<N>&, const Options&);
+#define CONGA_OPTIM_SOLVER_DEFINITION(N) CONGA_OPTIM_SOLVER_INSTANTIATION(template, N)
+#define CONGA_OPTIM_SOLVER_DECLARATION(N) CONGA_OPTIM_SOLVER_INSTANTIATION(extern template, N)
+
 // The sizes conga::precompiled compiles the solver for (one arm of 6 or 7 joints, two arms of 12,
 // 13 or 14, run-time sized): one list for the declarations below and the explicit
 // instantiations in src/precompiled/solver.cpp.
@@ -1050,11 +1059,7 @@ Summary solve(const Problem<N>& problem, Vector<N>& q, const Options& options = 
 #if defined(CONGA_PRECOMPILED)
 // A program linking conga::precompiled does not instantiate Solver<N>::solve for those sizes,
 // about a fifth of a dual-arm program's compile time.
-#define CONGA_OPTIM_EXTERN_SOLVER(N) \
-  extern template class Solver<N>;   \
-  extern template Summary solve<N>(const Problem<N>&, Vector<N>&, const Options&);
-CONGA_OPTIM_PRECOMPILED_SIZES(CONGA_OPTIM_EXTERN_SOLVER)
-#undef CONGA_OPTIM_EXTERN_SOLVER
+CONGA_OPTIM_PRECOMPILED_SIZES(CONGA_OPTIM_SOLVER_DECLARATION)
 #endif
 
 }  // namespace conga::optim
