@@ -17,20 +17,16 @@ if(CONGA_IS_TOP_LEVEL AND NOT DEFINED CMAKE_CXX_EXTENSIONS)
   set(CMAKE_CXX_EXTENSIONS OFF)
 endif()
 
-# g++ collects the garbage of its own heap from 128 MB on and again at every doubling; a test
-# translation unit of ours allocates 1.5-2 GB, and -ftime-report put those collections at 8 % of
-# its compile time (tests/optim/solver_test.cpp, three alternated pairs: 1-16 % less CPU, median
-# 13 %; the object file bit for bit the same; peak memory +0.25-0.4 GB). Our own targets only; a
-# consumer's flags are the consumer's.
-option(CONGA_GCC_LARGE_HEAP "Let g++ grow its heap to 1 GB before collecting (faster builds)" ON)
-if(CONGA_IS_TOP_LEVEL AND CONGA_GCC_LARGE_HEAP AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-  add_compile_options(--param=ggc-min-expand=400 --param=ggc-min-heapsize=1048576)
-endif()
-
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
 include(conga_warnings)
+include(conga_gcc_heap)
+# Our own targets only (cmake/conga_gcc_heap.cmake says why); a consumer's flags are the consumer's.
+option(CONGA_GCC_LARGE_HEAP "Let g++ grow its heap to 1 GB before collecting (faster builds)" ON)
+if(CONGA_IS_TOP_LEVEL AND CONGA_GCC_LARGE_HEAP)
+  conga_gcc_large_heap()
+endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 

@@ -11,10 +11,9 @@ endif()
 
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
-# g++'s garbage collection, as for conga's own targets (CMakeLists.txt, CONGA_GCC_LARGE_HEAP).
-if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-  add_compile_options(--param=ggc-min-expand=400 --param=ggc-min-heapsize=1048576)
-endif()
+# g++'s garbage collection, as for conga's own targets (cmake/conga_gcc_heap.cmake).
+include(${CMAKE_CURRENT_SOURCE_DIR}/../cmake/conga_gcc_heap.cmake)
+conga_gcc_large_heap()
 set(CONGA_BUILD_TESTS OFF CACHE BOOL "" FORCE)
 set(CONGA_BUILD_EXAMPLES OFF CACHE BOOL "" FORCE)
 set(CONGA_BUILD_BENCHMARKS OFF CACHE BOOL "" FORCE)
