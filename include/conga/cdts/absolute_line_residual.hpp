@@ -65,4 +65,8 @@ template <class T, int N1, int N2, Mask Primitive, class... Rest>
 AbsoluteLineResidual(SharedWorkspace<T, N1, N2>, const Multivector<T, Primitive>&, Rest...)
     -> AbsoluteLineResidual<T, N1, N2, Primitive>;
 
+#if defined(CONGA_PRECOMPILED)
+CONGA_CDTS_RESIDUAL_CALL_INSTANTIATIONS(extern template, AbsoluteLineResidual)
+#endif
+
 }  // namespace conga::cdts

@@ -64,4 +64,8 @@ template <class T, int N1, int N2, Mask Target>
 CooperativeReachingResidual(SharedWorkspace<T, N1, N2>, const Multivector<T, Target>&, double)
     -> CooperativeReachingResidual<T, N1, N2, Target>;
 
+#if defined(CONGA_PRECOMPILED)
+CONGA_CDTS_RESIDUAL_CALL_INSTANTIATIONS(extern template, CooperativeReachingResidual)
+#endif
+
 }  // namespace conga::cdts

@@ -48,4 +48,8 @@ template <class T, int N1, int N2>
 EndEffectorDistanceResidual(SharedWorkspace<T, N1, N2>, const T&)
     -> EndEffectorDistanceResidual<T, N1, N2>;
 
+#if defined(CONGA_PRECOMPILED)
+CONGA_CDTS_RESIDUAL_CALL_INSTANTIATIONS(extern template, EndEffectorDistanceResidual)
+#endif
+
 }  // namespace conga::cdts

@@ -74,4 +74,8 @@ LineAlignmentResidual(SharedWorkspace<T, N1, N2>,
                       const Multivector<T, Second>&)
     -> LineAlignmentResidual<T, N1, N2, First, Second>;
 
+#if defined(CONGA_PRECOMPILED)
+CONGA_CDTS_RESIDUAL_CALL_INSTANTIATIONS(extern template, LineAlignmentResidual)
+#endif
+
 }  // namespace conga::cdts

@@ -66,4 +66,8 @@ template <class T, int N1, int N2, class... Rest>
 MotorTargetResidual(SharedWorkspace<T, N1, N2>, Motion, const Motor<T>&, Rest...)
     -> MotorTargetResidual<T, N1, N2>;
 
+#if defined(CONGA_PRECOMPILED)
+CONGA_CDTS_RESIDUAL_CALL_INSTANTIATIONS(extern template, MotorTargetResidual)
+#endif
+
 }  // namespace conga::cdts

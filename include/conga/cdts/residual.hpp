@@ -134,50 +134,75 @@ class Residual {
   /// *J_r_q be rows() × dof(), else std::invalid_argument before anything is written (a
   /// programming error, docs/conventions.md §4). Returns false if any entry is not finite.
   template <class Q, class R, class J>
-  bool operator()(const Eigen::MatrixBase<Q>& q, R&& r, J* J_r_q) const {
-    if (r.size() != rows() ||
-        (J_r_q != nullptr && (J_r_q->rows() != rows() || J_r_q->cols() != workspace_->dof())))
-      throw std::invalid_argument(
-          "conga::cdts residual: expected a value of " + std::to_string(rows()) +
-          " rows and a Jacobian of " + std::to_string(rows()) + " x " +
-          std::to_string(workspace_->dof()) + ", got " + std::to_string(r.size()) +
-          (J_r_q != nullptr
-               ? " and " + std::to_string(J_r_q->rows()) + " x " + std::to_string(J_r_q->cols())
-               : std::string()));
-    // The calling thread's workspace: a const problem may be solved from several threads at
-    // once, and the caches must not be shared between them (dual_arm.hpp, for_this_thread).
-    Workspace& ws = workspace_->for_this_thread();
-    ws.set_configuration(q);
-    if (J_r_q != nullptr) ws.request_jacobians();
-    const Derived& self = static_cast<const Derived&>(*this);
-    if constexpr (requires { self.evaluable(ws); }) {
-      if (!self.evaluable(ws)) {
-        r.setConstant(T(std::numeric_limits<double>::quiet_NaN()));
-        return false;
-      }
-    }
-    using JacobianOut = std::remove_cvref_t<J>;
-    constexpr bool fixed_size =
-        Derived::rows_at_compile_time != Eigen::Dynamic && joints_at_compile_time != Eigen::Dynamic;
-    if constexpr (fixed_size && (JacobianOut::RowsAtCompileTime == Eigen::Dynamic ||
-                                 JacobianOut::OuterStrideAtCompileTime == Eigen::Dynamic)) {
-      // A solver's Jacobian block (optim::JacobianRef: rows and stride known at run time only)
-      // gets the products of a fixed-size matrix, which Eigen unrolls and vectorises; into the
-      // block itself they ran coefficient by coefficient (the Jacobian of reach_plane's residual
-      // took 70 ns instead of 15).
-      if (J_r_q != nullptr) {
-        Eigen::Matrix<T, Derived::rows_at_compile_time, joints_at_compile_time> jacobian;
-        self.evaluate(ws, r, &jacobian);
-        *J_r_q = jacobian;
-        return r.allFinite() && jacobian.allFinite();
-      }
-    }
-    self.evaluate(ws, r, J_r_q);
-    return r.allFinite() && detail::finite(J_r_q);
-  }
+  bool operator()(const Eigen::MatrixBase<Q>& q, R&& r, J* J_r_q) const;
 
  private:
   SharedWorkspace<T, N1, N2> workspace_;
 };
 
+// Defined out of the class so that `extern template` really keeps it out of a unit that links
+// conga::precompiled: g++ instantiates a member template defined in its class for inlining even
+// when an explicit instantiation declaration names it.
+template <class Derived, class T, int N1, int N2>
+template <class Q, class R, class J>
+bool Residual<Derived, T, N1, N2>::operator()(const Eigen::MatrixBase<Q>& q,
+                                              R&& r,
+                                              J* J_r_q) const {
+  if (r.size() != rows() ||
+      (J_r_q != nullptr && (J_r_q->rows() != rows() || J_r_q->cols() != workspace_->dof())))
+    throw std::invalid_argument(
+        "conga::cdts residual: expected a value of " + std::to_string(rows()) +
+        " rows and a Jacobian of " + std::to_string(rows()) + " x " +
+        std::to_string(workspace_->dof()) + ", got " + std::to_string(r.size()) +
+        (J_r_q != nullptr
+             ? " and " + std::to_string(J_r_q->rows()) + " x " + std::to_string(J_r_q->cols())
+             : std::string()));
+  // The calling thread's workspace: a const problem may be solved from several threads at
+  // once, and the caches must not be shared between them (dual_arm.hpp, for_this_thread).
+  Workspace& ws = workspace_->for_this_thread();
+  ws.set_configuration(q);
+  if (J_r_q != nullptr) ws.request_jacobians();
+  const Derived& self = static_cast<const Derived&>(*this);
+  if constexpr (requires { self.evaluable(ws); }) {
+    if (!self.evaluable(ws)) {
+      r.setConstant(T(std::numeric_limits<double>::quiet_NaN()));
+      return false;
+    }
+  }
+  using JacobianOut = std::remove_cvref_t<J>;
+  constexpr bool fixed_size =
+      Derived::rows_at_compile_time != Eigen::Dynamic && joints_at_compile_time != Eigen::Dynamic;
+  if constexpr (fixed_size && (JacobianOut::RowsAtCompileTime == Eigen::Dynamic ||
+                               JacobianOut::OuterStrideAtCompileTime == Eigen::Dynamic)) {
+    // A solver's Jacobian block (optim::JacobianRef: rows and stride known at run time only)
+    // gets the products of a fixed-size matrix, which Eigen unrolls and vectorises; into the
+    // block itself they ran coefficient by coefficient (the Jacobian of reach_plane's residual
+    // took 70 ns instead of 15).
+    if (J_r_q != nullptr) {
+      Eigen::Matrix<T, Derived::rows_at_compile_time, joints_at_compile_time> jacobian;
+      self.evaluate(ws, r, &jacobian);
+      *J_r_q = jacobian;
+      return r.allFinite() && jacobian.allFinite();
+    }
+  }
+  self.evaluate(ws, r, J_r_q);
+  return r.allFinite() && detail::finite(J_r_q);
+}
+
 }  // namespace conga::cdts
+
+/// The explicit instantiation of RESIDUAL<double, N1, N2>'s call operator (default masks) at the
+/// argument types optim::Problem calls a term with: the joint vector, a value segment (an lvalue
+/// Eigen::Ref) and a Jacobian block. conga::precompiled compiles it for the three rigs of
+/// DualArmWorkspace (src/precompiled/residuals.cpp); the residual headers declare it `extern`
+/// under CONGA_PRECOMPILED, so `problem.add_residual(reach)` compiles none of the residual.
+#define CONGA_CDTS_RESIDUAL_CALL_INSTANTIATION(PREFIX, RESIDUAL, N1, N2)                         \
+  PREFIX bool Residual<RESIDUAL<double, N1, N2>, double, N1, N2>::operator()<                    \
+      Eigen::Matrix<double, N1 + N2, 1>, Eigen::Ref<Eigen::VectorXd>&,                           \
+      Eigen::Ref<Eigen::Matrix<double, Eigen::Dynamic, N1 + N2>>>(                               \
+      const Eigen::MatrixBase<Eigen::Matrix<double, N1 + N2, 1>>&, Eigen::Ref<Eigen::VectorXd>&, \
+      Eigen::Ref<Eigen::Matrix<double, Eigen::Dynamic, N1 + N2>>*) const;
+#define CONGA_CDTS_RESIDUAL_CALL_INSTANTIATIONS(PREFIX, RESIDUAL) \
+  CONGA_CDTS_RESIDUAL_CALL_INSTANTIATION(PREFIX, RESIDUAL, 7, 7)  \
+  CONGA_CDTS_RESIDUAL_CALL_INSTANTIATION(PREFIX, RESIDUAL, 6, 6)  \
+  CONGA_CDTS_RESIDUAL_CALL_INSTANTIATION(PREFIX, RESIDUAL, 7, 6)
