@@ -236,6 +236,31 @@ TEST(Rnea, RunTimeSizedModelGivesTheSameTorquesAndChecksSizes) {
   EXPECT_THROW(gravity_torque(dynamic, dd, short_q), std::invalid_argument);
 }
 
+// gravity_torque copies a block, a map or a run-time sized vector into a JointVector before the
+// sweep (status.hpp, joint_vector_argument: the one argument type conga::precompiled holds): each
+// form gives the plain vector's torques to the last bit, and a wrong size is still refused.
+TEST(Rnea, GravityOfABlockAMapOrARunTimeVectorIsThePlainVectorsToTheBit) {
+  std::mt19937 rng(47);
+  const auto model = conga::test::panda_dynamics_model<double>();
+  Data<double, 7> data(model);
+  Eigen::Matrix<double, 14, 1> dual;
+  dual << conga::test::random_panda_q(rng), conga::test::random_panda_q(rng);
+  const Vec7 q = dual.tail<7>();
+  const Vec7 expected = conga::dynamics::gravity_torque(model, data, q);
+  const Eigen::Map<const Vec7> mapped(dual.data() + 7);
+  const Eigen::VectorXd run_time = q;
+  EXPECT_EQ(Vec7(conga::dynamics::gravity_torque(model, data, dual.tail<7>())), expected);
+  EXPECT_EQ(Vec7(conga::dynamics::gravity_torque(model, data, mapped)), expected);
+  ASSERT_EQ(conga::dynamics::try_gravity_torque(model, data, run_time),
+            conga::dynamics::Status::ok);
+  EXPECT_EQ(data.tau, expected);
+  const Eigen::VectorXd too_short = q.head<6>();
+  EXPECT_THROW(conga::dynamics::gravity_torque(model, data, too_short), std::invalid_argument);
+  EXPECT_EQ(conga::dynamics::try_gravity_torque(model, data, too_short),
+            conga::dynamics::Status::wrong_size);
+  EXPECT_TRUE(data.tau.isZero());
+}
+
 TEST(Rnea, NonFiniteInputThrowsNamingTheEntry) {
   const auto model = conga::test::panda_dynamics_model<double>();
   Data<double, 7> data(model);

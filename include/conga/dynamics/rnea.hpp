@@ -161,7 +161,32 @@ inline const JointVector<T, N>& rnea_sweep(const Model<T, N>& model,
   return data.tau;
 }
 
+/// g(q): the sweep without q̇ and q̈ in a function of its own, which conga::precompiled holds
+/// (below). Flattened: compiled on its own, in a unit of many instantiations, g++ would leave
+/// Eigen's small fixed-size assignments out of line (its unit-growth limit).
+template <class T, int N, class Q>
+[[gnu::flatten]] const JointVector<T, N>& gravity_sweep(const Model<T, N>& model,
+                                                        Data<T, N>& data,
+                                                        const Q& q) {
+  return rnea_sweep<false, false>(model, data, q, no_joint_vector<T, N>(), no_joint_vector<T, N>(),
+                                  nullptr);
+}
+
 }  // namespace detail
+
+// gravity_sweep is compiled once in conga::precompiled (src/precompiled/dynamics.cpp) for double
+// and 7, 6 or a run-time number of joints, at its one argument type (status.hpp,
+// joint_vector_argument): a unit that links it (CONGA_PRECOMPILED) compiles no sweep for
+// gravity_torque. The other dynamics kernels stay in the headers (docs/benchmarks.md, compile
+// time: the residuals in conga::precompiled).
+#define CONGA_DYNAMICS_GRAVITY_INSTANTIATION(PREFIX, N)       \
+  PREFIX const JointVector<double, N>& detail::gravity_sweep( \
+      const Model<double, N>&, Data<double, N>&, const JointVector<double, N>&);
+#if defined(CONGA_PRECOMPILED)
+CONGA_DYNAMICS_GRAVITY_INSTANTIATION(extern template, 7)
+CONGA_DYNAMICS_GRAVITY_INSTANTIATION(extern template, 6)
+CONGA_DYNAMICS_GRAVITY_INSTANTIATION(extern template, Eigen::Dynamic)
+#endif
 
 /// τ = M(q) q̈ + C(q, q̇) q̇ + g(q) − Jᵀ w_ext, into data.tau (also returned).
 /// Units: rad, rad/s, rad/s² (m, m/s, m/s² for prismatic joints) → N·m (N).
@@ -214,8 +239,7 @@ inline const JointVector<T, N>& gravity_torque(const Model<T, N>& model,
                                                const Eigen::MatrixBase<Dq>& q) {
   detail::check_data(model, data, "gravity_torque");
   detail::check_input(model, q, "q");
-  return detail::rnea_sweep<false, false>(model, data, q.derived(), detail::no_joint_vector<T, N>(),
-                                          detail::no_joint_vector<T, N>(), nullptr);
+  return detail::gravity_sweep(model, data, detail::joint_vector_argument<T, N>(q));
 }
 
 /// gravity_torque without exceptions: data.tau holds g(q) on Status::ok, zeros otherwise.
@@ -229,8 +253,7 @@ template <class T, int N, class Dq>
     data.tau.setZero();
     return s;
   }
-  detail::rnea_sweep<false, false>(model, data, q.derived(), detail::no_joint_vector<T, N>(),
-                                   detail::no_joint_vector<T, N>(), nullptr);
+  detail::gravity_sweep(model, data, detail::joint_vector_argument<T, N>(q));
   return Status::ok;
 }
 

@@ -129,6 +129,19 @@ inline void check_input(const Model<T, N>& model,
   }
 }
 
+/// A checked joint vector in the one type gravity_sweep is instantiated for (rnea.hpp): the
+/// vector itself when it is a JointVector<T, N>, otherwise (a block, a map, a run-time sized
+/// vector) a copy of its N entries on the stack, so that a dual-arm program's `q.head<7>()` uses
+/// the sweep conga::precompiled holds. A run-time joint count passes the vector through: its copy
+/// would allocate.
+template <class T, int N, class Derived>
+[[nodiscard]] decltype(auto) joint_vector_argument(const Eigen::MatrixBase<Derived>& x) {
+  if constexpr (N == Eigen::Dynamic || std::is_same_v<Derived, JointVector<T, N>>)
+    return x.derived();
+  else
+    return JointVector<T, N>(x);
+}
+
 template <class T>
 inline void check_wrench(const ExternalWrench<T>* ext) {
   using std::isfinite;
