@@ -2,9 +2,9 @@
 # built-in Panda; a double chain of 6, 7 or a run-time number of joints evaluated at its
 # Configuration (forward kinematics, both Jacobians), its dynamics model and the sweep of
 # gravity_torque; the solver for 6, 7, 12, 13, 14 and a run-time number of variables; the iLQR
-# solver of eq. 26 for two 7-joint arms and run-time sizes; the CDTS workspace of 7 + 7, 6 + 6 and 7
-# + 6 arms and, for those rigs, the residuals' call operators at an optim::Problem's argument types
-# (residuals.cpp). A target that links conga::precompiled gets CONGA_PRECOMPILED defined, under
+# solver of eq. 26 for two 7-joint arms and run-time sizes; the CDTS workspace of 7 + 7, 6 + 6 and
+# 7 + 6 arms and, for those rigs, the residuals' call operators at an optim::Problem's argument
+# types (residuals.cpp). A target that links conga::precompiled gets CONGA_PRECOMPILED defined, under
 # which the headers declare these instantiations `extern template`, so its translation units do not
 # compile them again. Other sizes, argument types and scalars (float, ceres::Jet) still instantiate
 # from the headers, as with conga::conga.

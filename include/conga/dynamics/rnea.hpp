@@ -162,8 +162,9 @@ inline const JointVector<T, N>& rnea_sweep(const Model<T, N>& model,
 }
 
 /// g(q): the sweep without q̇ and q̈ in a function of its own, which conga::precompiled holds
-/// (below). Flattened: compiled on its own, in a unit of many instantiations, g++ would leave
-/// Eigen's small fixed-size assignments out of line (its unit-growth limit).
+/// (below). Flattened because the other dynamics kernels, compiled on their own in one unit, had
+/// Eigen's small fixed-size assignments left out of line by g++ (its unit-growth limit;
+/// docs/benchmarks.md, compile time).
 template <class T, int N, class Q>
 [[gnu::flatten]] const JointVector<T, N>& gravity_sweep(const Model<T, N>& model,
                                                         Data<T, N>& data,
