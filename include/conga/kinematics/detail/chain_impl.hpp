@@ -315,13 +315,16 @@ CONGA_KINEMATICS_ALWAYS_INLINE void joint_twist(const Motor<T>& P, bool revolute
   const T wy = T(2) * (P[2] * P[3] + P[0] * P[1]);
   const T wz = T(1) - T(2) * (P[1] * P[1] + P[2] * P[2]);
   if (revolute) {
-    const Eigen::Matrix<T, 3, 1> t = translation_of(P);
+    // The moment t × ω straight from the motor's coefficients: as a dual quaternion r + ε d with
+    // d = ½ t r, t × ω = 2 vec(d e_z r̄), bilinear in the rotor and dual parts (the cubic form
+    // with t and ω written out reduces to it on unit motors). 12 products instead of 18, and
+    // two roundings shallower.
     out[0] = wx;
     out[1] = wy;
     out[2] = wz;
-    out[3] = t[1] * wz - t[2] * wy;
-    out[4] = t[2] * wx - t[0] * wz;
-    out[5] = t[0] * wy - t[1] * wx;
+    out[3] = T(2) * (P[6] * P[1] - P[0] * P[5] + P[4] * P[3] + P[7] * P[2]);
+    out[4] = T(2) * (P[6] * P[2] + P[0] * P[4] - P[7] * P[1] + P[5] * P[3]);
+    out[5] = T(2) * (P[6] * P[3] - P[0] * P[7] - P[5] * P[2] - P[4] * P[1]);
   } else {
     out[0] = T(0);
     out[1] = T(0);
