@@ -18,6 +18,15 @@
 
 #include "conga/algebra/basis.hpp"
 
+/// The matrix and apply stages are forced inline: where one unit calls them from two places (an
+/// apply_fused and a SandwichMap of the same types), g++ kept them out of line, and the operands
+/// and the matrix went through memory — the point's sandwich took 20.5 ns instead of 9.5.
+#if defined(__GNUC__) || defined(__clang__)
+#define CONGA_SANDWICH_INLINE [[gnu::always_inline]] inline
+#else
+#define CONGA_SANDWICH_INLINE inline
+#endif
+
 namespace conga::detail {
 
 struct SandwichPair {
@@ -198,14 +207,14 @@ struct SandwichTable {
 
   /// The entries of the matrix of X ↦ ⟨V X Ṽ⟩_Out (sparse, in table order).
   template <class T>
-  static constexpr void matrix(const T* v, T* a) {
+  CONGA_SANDWICH_INLINE static constexpr void matrix(const T* v, T* a) {
     std::array<T, static_cast<std::size_t>(counts.pairs)> q{};
     pair_products(v, q.data(), std::make_index_sequence<static_cast<std::size_t>(counts.pairs)>{});
     entry_chunks(q.data(), a, std::make_index_sequence<(entry_term_count + chunk - 1) / chunk>{});
   }
   /// y = A x. Outputs no term reaches are left as they are (callers zero-initialise).
   template <class T>
-  static constexpr void apply(const T* a, const T* x, T* y) {
+  CONGA_SANDWICH_INLINE static constexpr void apply(const T* a, const T* x, T* y) {
     apply_chunks(a, x, y, std::make_index_sequence<(entry_count + chunk - 1) / chunk>{});
   }
 
