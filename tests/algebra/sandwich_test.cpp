@@ -96,6 +96,23 @@ TEST(Sandwich, MapEqualsApplyFusedBitForBit) {
   }
 }
 
+// apply() is the fused product for operands of at most 10 blades and the two products beyond
+// them (here all 32 blades), so both forms stay exercised.
+TEST(Sandwich, ApplyIsTheFusedProductUpToTenBladesAndTheTwoProductsBeyond) {
+  std::mt19937 rng(23);
+  using Full = Multivector<double, masks::all>;
+  for (int t = 0; t < kSamples; ++t) {
+    const Motor<double> M = test::random_motor(rng);
+    const auto C = test::random_multivector<Circle<double>>(rng);
+    const Circle<double> a = apply(M, C), b = apply_fused(M, C);
+    for (int i = 0; i < Circle<double>::size; ++i) ASSERT_EQ(a[i], b[i]);
+    const auto E = test::random_multivector<Full>(rng);
+    const auto y = apply(M, E), reference = two_products(M, E);
+    static_assert(std::is_same_v<decltype(y), decltype(reference)>);
+    for (int i = 0; i < decltype(y)::size; ++i) ASSERT_EQ(y[i], reference[i]);
+  }
+}
+
 TEST(Sandwich, ConstantEvaluated) {
   constexpr Motor<double> M{{0.0, 0.0, 0.0, 1.0, 0.5, 0.0, 0.0, 0.0}};  // π about z, then shift
   constexpr Point<double> X{{1.0, 0.0, 0.0, 1.0, 0.5}};

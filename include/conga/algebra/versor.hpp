@@ -27,38 +27,35 @@ constexpr Mask sandwich_mask(Mask versor, Mask x) {
 }  // namespace detail
 
 /// V X Ṽ for a versor V that fixes e∞ (rotor, translator, motor). Each operand is evaluated
-/// once; only the blades of the result are computed, by the two products (V X) Ṽ.
+/// once; only the blades of the result are computed. For V within the motor blades and X of at
+/// most 10 blades (every primitive) this is the fused product of detail::SandwichTable, 2–4×
+/// faster than the two products (V X) Ṽ and the same polynomial, so equal to them up to rounding
+/// for every V; otherwise it is the two products.
 template <expression V, expression X>
 [[nodiscard]] constexpr auto apply(const V& versor, const X& x) {
   constexpr Mask out = detail::sandwich_mask(V::mask, X::mask);
   const auto v = eval(versor);
   const auto y = eval(x);
-  return geometric(geometric(v, y), reverse(v)).template eval<out>();
+  if constexpr (empty(V::mask & ~masks::motor) && mask_size(X::mask) <= 10) {
+    using T = typename V::scalar_type;
+    using Table = detail::SandwichTable<V::mask, X::mask, out>;
+    std::array<T, Table::entry_count> a{};
+    Table::matrix(v.c.data(), a.data());
+    Multivector<T, out> result;
+    Table::apply(a.data(), y.c.data(), result.c.data());
+    return result;
+  } else {
+    return geometric(geometric(v, y), reverse(v)).template eval<out>();
+  }
 }
 
-/// apply(V, X) as one fused product (detail::SandwichTable), for V within the motor blades and X
-/// of at most 10 blades (every primitive, a motor): the matrix of X ↦ V X Ṽ from the pair
-/// products v_i v_l, then one sparse matrix-vector product; 3–4× faster than the two products
-/// and the same polynomial, so equal to apply() up to rounding for every V.
-///
-/// apply() itself keeps the two products for now: the Levenberg–Marquardt run of the align_axes
-/// experiment (eq. 24, already the most fragile: ~90 iterations and a tuned λ₀) stops at the
-/// iteration limit when its sandwiches change in the last bits. Move apply() to this kernel
-/// once that solve is robust (SQP, issue 16).
+/// The fused form of apply(V, X), by that name for code that wants it whatever the operands
+/// (it refuses those apply() takes by the two products).
 template <expression V, expression X>
 [[nodiscard]] constexpr auto apply_fused(const V& versor, const X& x) {
   static_assert(empty(V::mask & ~masks::motor), "apply_fused takes a rotor, translator or motor");
   static_assert(mask_size(X::mask) <= 10, "apply_fused takes operands of at most 10 blades");
-  using T = typename V::scalar_type;
-  constexpr Mask out = detail::sandwich_mask(V::mask, X::mask);
-  using Table = detail::SandwichTable<V::mask, X::mask, out>;
-  const auto v = eval(versor);
-  const auto y = eval(x);
-  std::array<T, Table::entry_count> a{};
-  Table::matrix(v.c.data(), a.data());
-  Multivector<T, out> result;
-  Table::apply(a.data(), y.c.data(), result.c.data());
-  return result;
+  return apply(versor, x);
 }
 
 /// The sandwich X ↦ V X Ṽ of one versor, for many operands of the mask MX: the matrix is built
