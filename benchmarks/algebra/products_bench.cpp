@@ -1,6 +1,6 @@
-// Motor products and sandwiches in double (fused, as two products, and one motor on many). Inputs
-// pass through DoNotOptimize so that nothing is folded at compile time; each iteration does one
-// operation.
+// Motor products and sandwiches in double: apply() (the fused product), the two geometric
+// products it replaces, and one motor on many operands. Inputs pass through DoNotOptimize so that
+// nothing is folded at compile time; each iteration does one operation.
 #include <benchmark/benchmark.h>
 
 #include <array>
@@ -47,21 +47,25 @@ BENCHMARK_CAPTURE(sandwich,
                   circle,
                   circle(std::array{0.1, 0.2, 0.3}, std::array{0.0, 0.6, 0.8}, 0.5));
 
-// The same sandwiches as one fused product (apply_fused), for the ratio in the same run.
+// The same sandwiches as the two geometric products (V X) Ṽ, which apply() took until
+// 2026-12-24, for the ratio in the same run.
 template <class Primitive>
-void sandwich_fused(benchmark::State& state, Primitive x) {
+void sandwich_two_products(benchmark::State& state, Primitive x) {
+  constexpr Mask out = detail::sandwich_mask(masks::motor, Primitive::mask);
   Motor<double> m = sample_motor(3);
   for (auto _ : state) {
     benchmark::DoNotOptimize(m);
     benchmark::DoNotOptimize(x);
-    auto y = apply_fused(m, x);
+    auto y = geometric(geometric(m, x), reverse(m)).template eval<out>();
     benchmark::DoNotOptimize(y);
   }
 }
-BENCHMARK_CAPTURE(sandwich_fused, point, point(0.1, 0.2, 0.3));
-BENCHMARK_CAPTURE(sandwich_fused, line, line(std::array{0.1, 0.2, 0.3}, std::array{0.0, 0.6, 0.8}));
-BENCHMARK_CAPTURE(sandwich_fused, sphere, sphere(std::array{0.1, 0.2, 0.3}, 0.5));
-BENCHMARK_CAPTURE(sandwich_fused,
+BENCHMARK_CAPTURE(sandwich_two_products, point, point(0.1, 0.2, 0.3));
+BENCHMARK_CAPTURE(sandwich_two_products,
+                  line,
+                  line(std::array{0.1, 0.2, 0.3}, std::array{0.0, 0.6, 0.8}));
+BENCHMARK_CAPTURE(sandwich_two_products, sphere, sphere(std::array{0.1, 0.2, 0.3}, 0.5));
+BENCHMARK_CAPTURE(sandwich_two_products,
                   circle,
                   circle(std::array{0.1, 0.2, 0.3}, std::array{0.0, 0.6, 0.8}, 0.5));
 

@@ -1,6 +1,6 @@
-// The fused sandwich (detail::SandwichTable behind apply_fused and SandwichMap) against the two
-// geometric products (V X) Ṽ and against the reference algebra, at many random inputs: unit
-// motors, scaled and non-unit motors, rotors, translators, and every primitive type.
+// The fused sandwich (detail::SandwichTable behind apply, apply_fused and SandwichMap) against
+// the two geometric products (V X) Ṽ and against the reference algebra, at many random inputs:
+// unit motors, scaled and non-unit motors, rotors, translators, and every primitive type.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -104,7 +104,8 @@ TEST(Sandwich, ApplyIsTheFusedProductUpToTenBladesAndTheTwoProductsBeyond) {
   for (int t = 0; t < kSamples; ++t) {
     const Motor<double> M = test::random_motor(rng);
     const auto C = test::random_multivector<Circle<double>>(rng);
-    const Circle<double> a = apply(M, C), b = apply_fused(M, C);
+    const Circle<double> a = apply(M, C);
+    const Circle<double> b = SandwichMap<double, masks::motor, masks::circle>(M)(C);
     for (int i = 0; i < Circle<double>::size; ++i) ASSERT_EQ(a[i], b[i]);
     const auto E = test::random_multivector<Full>(rng);
     const auto y = apply(M, E), reference = two_products(M, E);

@@ -28,9 +28,9 @@ constexpr Mask sandwich_mask(Mask versor, Mask x) {
 
 /// V X Ṽ for a versor V that fixes e∞ (rotor, translator, motor). Each operand is evaluated
 /// once; only the blades of the result are computed. For V within the motor blades and X of at
-/// most 10 blades (every primitive) this is the fused product of detail::SandwichTable, 2–4×
-/// faster than the two products (V X) Ṽ and the same polynomial, so equal to them up to rounding
-/// for every V; otherwise it is the two products.
+/// most 10 blades (every primitive) this is the fused product of detail::SandwichTable — for a
+/// motor 2–4× faster than the two products (V X) Ṽ — and the same polynomial, so equal to them
+/// up to rounding for every V; otherwise it is the two products.
 template <expression V, expression X>
 [[nodiscard]] constexpr auto apply(const V& versor, const X& x) {
   constexpr Mask out = detail::sandwich_mask(V::mask, X::mask);
@@ -49,8 +49,8 @@ template <expression V, expression X>
   }
 }
 
-/// The fused form of apply(V, X), by that name for code that wants it whatever the operands
-/// (it refuses those apply() takes by the two products).
+/// apply(V, X) for code that must get the fused form: it refuses (static_assert) the operands
+/// that apply() takes by the two products.
 template <expression V, expression X>
 [[nodiscard]] constexpr auto apply_fused(const V& versor, const X& x) {
   static_assert(empty(V::mask & ~masks::motor), "apply_fused takes a rotor, translator or motor");

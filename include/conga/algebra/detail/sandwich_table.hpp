@@ -19,8 +19,8 @@
 #include "conga/algebra/basis.hpp"
 
 /// The matrix and apply stages are forced inline: where one unit calls them from two places (an
-/// apply_fused and a SandwichMap of the same types), g++ kept them out of line, and the operands
-/// and the matrix went through memory — the point's sandwich took 20.5 ns instead of 9.5.
+/// apply() and a SandwichMap of the same types), g++ kept them out of line, and the operands and
+/// the matrix went through memory — the point's sandwich took twice as long (docs/benchmarks.md).
 #if defined(__GNUC__) || defined(__clang__)
 #define CONGA_SANDWICH_INLINE [[gnu::always_inline]] inline
 #else

@@ -316,7 +316,7 @@ CONGA_KINEMATICS_ALWAYS_INLINE void joint_twist(const Motor<T>& P, bool revolute
   const T wz = T(1) - T(2) * (P[1] * P[1] + P[2] * P[2]);
   if (revolute) {
     // The moment t × ω straight from the motor's coefficients: as a dual quaternion r + ε d with
-    // d = ½ t r, t × ω = 2 vec(d e_z r̄), bilinear in the rotor and dual parts (the cubic form
+    // d = ½ t r, t × ω = 2 vec(d e_z r*), bilinear in the rotor and dual parts (the cubic form
     // with t and ω written out reduces to it on unit motors). 12 products instead of 18, and
     // two roundings shallower.
     out[0] = wx;
